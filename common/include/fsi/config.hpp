@@ -85,8 +85,10 @@ class Scene {
   // Validates the given sections (fills defaults), checking every key and sub-table against
   // the schema. Top-level keys that are neither in `schema` nor in `other_top_level` are errors.
   // Sections of `schema` that are absent from the file are created with their defaults.
+  // other_top_level = {"*"} skips the top-level check (a participant checks only its sections).
   void validate(const Schema& schema, const std::vector<std::string>& other_top_level = {});
   Table table(const std::string& path) const;
+  std::vector<Table> tables(const std::string& path) const;  // a repeated top-level section
   bool has(const std::string& path) const;
   // The resolved scene as TOML text (after validate: all defaults filled in).
   std::string to_toml() const;
