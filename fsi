@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# poroFSI launcher: setup | build | run | demo | test | bench | docs.  `./fsi help` for usage.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+BUILD="${FSI_BUILD_DIR:-$ROOT/build/release}"
+JOBS="${FSI_JOBS:-$(nproc)}"
+PACKAGES=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libzmq3-dev cppzmq-dev
+  libprotobuf-dev protobuf-compiler libeigen3-dev libfftw3-dev libhdf5-openmpi-dev libgtest-dev
+  libtomlplusplus-dev python3 python3-matplotlib python3-h5py python3-numpy)
+
+# Open MPI on loopback only, oversubscription allowed, root allowed (DESIGN.md §7).
+export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
+export OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_btl=self,vader,tcp
+
+usage() {
+  cat <<USAGE
+usage: ./fsi COMMAND [ARGS]
+  setup                 install the Debian packages poroFSI needs (idempotent)
+  build [--debug]       configure and build (build/release or build/debug)
+  run SCENE [--out DIR] [--set key=value]... [--launch mpmd|separate] [--restart DIR] [--force]
+                        validate SCENE, then run it (prints the mpirun commands it runs)
+  demo                  the default demo scene end to end, with its plot (out/demo)
+  test [CTEST ARGS]     the default test suite (everything not labelled slow)
+  test --all            every test, slow ones included
+  bench [NAME] [--record]  benchmarks (runtime, fluid, solid, ...); --record appends to bench/RESULTS.md
+  docs                  regenerate docs/config-reference.md from the schemas
+USAGE
+}
+
+cmd_setup() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "fsi setup: installing ${missing[*]}"
+  local sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+cmd_build() {
+  local type=Release
+  if [ "${1:-}" = "--debug" ]; then type=Debug; BUILD="$ROOT/build/debug"; fi
+  cmd_setup
+  if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=$type -DFSI_WERROR="${CI:+ON}" >/dev/null
+  fi
+  cmake --build "$BUILD" -j "$JOBS"
+}
+
+ensure_built() { cmd_build >/dev/null || cmd_build; }
+
+cmd_run() {
+  ensure_built
+  /usr/bin/python3 "$ROOT/tools/fsi_run.py" --bin "$BUILD/bin" "$@"
+}
+
+cmd_demo() {
+  ensure_built
+  local out="$ROOT/out/demo"
+  /usr/bin/python3 "$ROOT/tools/fsi_run.py" --bin "$BUILD/bin" "$ROOT/configs/demo.toml" --out "$out" --force
+  /usr/bin/python3 "$ROOT/tools/plot_oscillator.py" "$out/trajectory.csv" "$out/oscillator.png"
+  echo "demo: plot written to $out/oscillator.png"
+}
+
+cmd_test() {
+  ensure_built
+  local args=(-LE slow)
+  if [ "${1:-}" = "--all" ]; then args=(); shift; fi
+  cd "$BUILD"
+  ctest --output-on-failure --timeout 600 -j 2 "${args[@]}" "$@"
+}
+
+cmd_bench() {
+  ensure_built
+  /usr/bin/python3 "$ROOT/tools/fsi_bench.py" --root "$ROOT" --bin "$BUILD/bin" "$@"
+}
+
+cmd_docs() {
+  ensure_built
+  "$BUILD/bin/fsi-config-doc" > "$ROOT/docs/config-reference.md.tmp"
+  mv "$ROOT/docs/config-reference.md.tmp" "$ROOT/docs/config-reference.md"
+  echo "wrote docs/config-reference.md"
+}
+
+c="${1:-help}"; shift || true
+case "$c" in
+  setup) cmd_setup "$@" ;;
+  build) cmd_build "$@" ;;
+  run) cmd_run "$@" ;;
+  demo) cmd_demo "$@" ;;
+  test) cmd_test "$@" ;;
+  bench) cmd_bench "$@" ;;
+  docs) cmd_docs "$@" ;;
+  help|-h|--help) usage ;;
+  *) echo "fsi: unknown command '$c'" >&2; usage >&2; exit 2 ;;
+esac
