@@ -16,8 +16,6 @@
 
 namespace fsi::fluid {
 
-class Field;
-
 class Halo {
  public:
   explicit Halo(const Decomposition& decomp, int ghost = 1);
@@ -27,11 +25,18 @@ class Halo {
 
   // `data` has (n[0]+2g)(n[1]+2g)(n[2]+2g) doubles, n = decomp.home().n.
   void exchange(double* data) const;
-  void exchange(Field& field) const;  // ghost must be 1
+  // A fluid::Field (or any type with its interface); ghost must be 1.
+  template <class FieldT>
+    requires requires(FieldT& f) { f.stride_y(); f.data(); }
+  void exchange(FieldT& field) const {
+    check_shape(Int3{field.nx(), field.ny(), field.nz()});
+    exchange(field.data());
+  }
 
   int ghost() const { return ghost_; }
 
  private:
+  void check_shape(const Int3& n) const;
   MPI_Comm cart_;
   int ghost_;
   Int3 n_{};

@@ -38,8 +38,6 @@
 
 namespace fsi::fluid {
 
-class Field;
-
 enum class Bc { Periodic, Neumann, Dirichlet };
 enum class Location { Cell, Face };
 
@@ -71,11 +69,21 @@ class PoissonSolver {
 
   // In place on the home pencil without ghosts (x fastest, decomp.home().size() doubles).
   void solve(std::span<double> f_to_phi, double alpha, double beta);
-  // In place on the interior of a Field (ghosts untouched).
-  void solve(Field& f_to_phi, double alpha, double beta);
-
-  void solve_poisson(Field& f_to_phi) { solve(f_to_phi, 0.0, 1.0); }
-  void solve_helmholtz(Field& f_to_phi, double a) { solve(f_to_phi, 1.0, -a); }
+  // In place on the interior of a ghosted array: interior point (i, j, k), 0-based, at
+  // interior[i + sy j + sz k]; n must equal decomp.home().n. Ghosts untouched.
+  void solve(double* interior, std::size_t sy, std::size_t sz, const Int3& n, double alpha,
+             double beta);
+  // In place on the interior of a fluid::Field (or any type with its interface).
+  template <class FieldT>
+    requires requires(FieldT& f) { f.stride_y(); f.stride_z(); f.index(1, 1, 1); }
+  void solve(FieldT& f, double alpha, double beta) {
+    solve(f.data() + f.index(1, 1, 1), f.stride_y(), f.stride_z(), Int3{f.nx(), f.ny(), f.nz()},
+          alpha, beta);
+  }
+  template <class FieldT>
+  void solve_poisson(FieldT& f_to_phi) { solve(f_to_phi, 0.0, 1.0); }
+  template <class FieldT>
+  void solve_helmholtz(FieldT& f_to_phi, double a) { solve(f_to_phi, 1.0, -a); }
 
   const std::array<AxisBc, 3>& bc() const { return bc_; }
 

@@ -1,0 +1,243 @@
+// FFT Poisson/Helmholtz solver: (1) the discrete residual of the solved equation, applied with
+// an independent operator (reference_operator.hpp), is at round-off for every boundary pair
+// and location; (2) manufactured solutions converge at second order. Runs unchanged on one
+// rank and on a 2 x 2 decomposition (mpirun -np 4).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "fluid/decomposition.hpp"
+#include "ghosted_block.hpp"
+#include "fluid/poisson.hpp"
+#include "reference_operator.hpp"
+
+using namespace fsi::fluid;
+using fsi::fluid::test::GlobalGrid;
+
+namespace {
+
+// Worst figures over all cases, printed by rank 0 at the end of each suite for the record.
+struct Worst {
+  double residual = 0.0, order_min = 1e9, order_max = 0.0;
+  void print(const char* what) const {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank == 0)
+      std::printf("%s: worst relative residual %.3e, observed order %.4f..%.4f\n", what,
+                  residual, order_min, order_max);
+  }
+};
+Worst& worst() {
+  static Worst w;
+  return w;
+}
+
+const std::array<AxisBc, 5> kCellPairs = {
+    AxisBc{Bc::Periodic, Bc::Periodic, Location::Cell},
+    AxisBc{Bc::Neumann, Bc::Neumann, Location::Cell},
+    AxisBc{Bc::Dirichlet, Bc::Dirichlet, Location::Cell},
+    AxisBc{Bc::Neumann, Bc::Dirichlet, Location::Cell},
+    AxisBc{Bc::Dirichlet, Bc::Neumann, Location::Cell}};
+const std::array<AxisBc, 3> kFacePairs = {
+    AxisBc{Bc::Periodic, Bc::Periodic, Location::Face},
+    AxisBc{Bc::Dirichlet, Bc::Dirichlet, Location::Face},
+    AxisBc{Bc::Dirichlet, Bc::Neumann, Location::Face}};
+
+std::string name(const AxisBc& b) {
+  auto c = [](Bc x) { return x == Bc::Periodic ? 'P' : (x == Bc::Neumann ? 'N' : 'D'); };
+  return std::string{c(b.lower), c(b.upper), b.location == Location::Cell ? 'c' : 'f'};
+}
+std::string name(const std::array<AxisBc, 3>& bc) {
+  return name(bc[0]) + "-" + name(bc[1]) + "-" + name(bc[2]);
+}
+
+bool all_singular(const std::array<AxisBc, 3>& bc) {
+  for (const auto& b : bc) {
+    const bool ok = b.lower == Bc::Periodic ||
+                    (b.location == Location::Cell && b.lower == Bc::Neumann && b.upper == Bc::Neumann);
+    if (!ok) return false;
+  }
+  return true;
+}
+
+Decomposition::Options options(const std::array<int, 3>& n, const std::array<AxisBc, 3>& bc) {
+  Decomposition::Options o;
+  o.cells = n;
+  for (int a = 0; a < 3; ++a) o.periodic[std::size_t(a)] = bc[std::size_t(a)].lower == Bc::Periodic;
+  return o;
+}
+
+// Solves on the decomposition with f given globally, returns the global solution on every rank.
+std::vector<double> solve_global(const GlobalGrid& g, const std::vector<double>& f, double alpha,
+                                 double beta, double spacing) {
+  Decomposition d(MPI_COMM_WORLD, options(g.n, g.bc));
+  PoissonSolver solver(d, g.bc, spacing, FFTW_ESTIMATE);
+  const Extent& e = d.home();
+  fsi::fluid::test::Block field(e.n[0], e.n[1], e.n[2]);
+  field.fill(std::nan(""));  // ghosts must not be read
+  for (int k = 0; k < e.n[2]; ++k)
+    for (int j = 0; j < e.n[1]; ++j)
+      for (int i = 0; i < e.n[0]; ++i)
+        field(i + 1, j + 1, k + 1) = f[g.index(e.lo[0] + i, e.lo[1] + j, e.lo[2] + k)];
+  solver.solve(field, alpha, beta);
+  std::vector<double> local(g.size(), 0.0), phi(g.size(), 0.0);
+  for (int k = 0; k < e.n[2]; ++k)
+    for (int j = 0; j < e.n[1]; ++j)
+      for (int i = 0; i < e.n[0]; ++i)
+        local[g.index(e.lo[0] + i, e.lo[1] + j, e.lo[2] + k)] = field(i + 1, j + 1, k + 1);
+  MPI_Allreduce(local.data(), phi.data(), int(g.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return phi;
+}
+
+// Deterministic pseudo-random right-hand side (same on every rank count).
+std::vector<double> random_rhs(const GlobalGrid& g) {
+  std::vector<double> f(g.size());
+  unsigned long long s = 0x9E3779B97F4A7C15ULL;
+  for (auto& v : f) {
+    s ^= s << 13;
+    s ^= s >> 7;
+    s ^= s << 17;
+    v = double(s % 2000001ULL) / 1000000.0 - 1.0;
+  }
+  return f;
+}
+
+// max |A phi - f| / max |f| over the unknowns, with the compatible part of f for singular cases.
+double relative_residual(const GlobalGrid& g, std::vector<double> f, double alpha, double beta,
+                         double spacing) {
+  const std::vector<double> phi = solve_global(g, f, alpha, beta, spacing);
+  if (alpha == 0.0 && all_singular(g.bc)) {
+    double mean = 0.0;
+    for (double v : f) mean += v;
+    mean /= double(f.size());
+    for (double& v : f) v -= mean;
+  }
+  const std::vector<double> af = fsi::fluid::test::apply(g, phi, alpha, beta, spacing);
+  double num = 0.0, den = 0.0;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        const std::size_t q = g.index(i, j, k);
+        if (!g.is_unknown(i, j, k)) {
+          if (phi[q] != 0.0) return 1.0;  // boundary faces must come back as zero
+          continue;
+        }
+        num = std::max(num, std::abs(af[q] - f[q]));
+        den = std::max(den, std::abs(f[q]));
+      }
+  return num / den;
+}
+
+void check_residuals(const std::array<AxisBc, 3>& bc) {
+  GlobalGrid g;
+  g.n = {12, 10, 8};
+  g.bc = bc;
+  const double dx = 0.1;
+  const std::vector<double> f = random_rhs(g);
+  // Poisson, and implicit diffusion with a = 0.7 Δ² (a typical nu dt / 2 ratio).
+  const double rp = relative_residual(g, f, 0.0, 1.0, dx);
+  const double rh = relative_residual(g, f, 1.0, -0.7 * dx * dx, dx);
+  EXPECT_LT(rp, 1e-12) << "Poisson " << name(bc);
+  EXPECT_LT(rh, 1e-12) << "Helmholtz " << name(bc);
+  worst().residual = std::max({worst().residual, rp, rh});
+}
+
+TEST(PoissonResidual, EveryCellCentredPairOnEveryAxis) {
+  for (const auto& bx : kCellPairs)
+    for (const auto& by : kCellPairs)
+      for (const auto& bz : kCellPairs) check_residuals({bx, by, bz});
+  worst().print("cell pairs");
+}
+
+TEST(PoissonResidual, FaceLocatedUnknownOnEachAxis) {
+  for (int a = 0; a < 3; ++a)
+    for (const auto& face : kFacePairs)
+      for (const auto& other : kCellPairs) {
+        std::array<AxisBc, 3> bc{other, kCellPairs[2], kCellPairs[0]};
+        bc[std::size_t((a + 1) % 3)] = other;
+        bc[std::size_t((a + 2) % 3)] = a == 0 ? kCellPairs[2] : kCellPairs[3];
+        bc[std::size_t(a)] = face;
+        check_residuals(bc);
+      }
+  worst().print("face pairs");
+}
+
+// Manufactured eigenfunction per axis (satisfies the pair's continuous BC on [0, 1]).
+struct Mode {
+  double k;  // wavenumber, 1/m
+  double (*f)(double, double);
+};
+Mode mode_for(const AxisBc& b) {
+  using std::numbers::pi;
+  if (b.lower == Bc::Periodic) return {2 * pi, [](double k, double x) { return std::cos(k * x) + std::sin(k * x); }};
+  if (b.lower == Bc::Neumann && b.upper == Bc::Neumann) return {pi, [](double k, double x) { return std::cos(k * x); }};
+  if (b.lower == Bc::Dirichlet && b.upper == Bc::Dirichlet) return {pi, [](double k, double x) { return std::sin(k * x); }};
+  if (b.lower == Bc::Neumann) return {pi / 2, [](double k, double x) { return std::cos(k * x); }};
+  return {pi / 2, [](double k, double x) { return std::sin(k * x); }};
+}
+
+// Max error of the discrete solution against the analytic one on an n^3 grid of [0, 1]^3.
+double manufactured_error(const std::array<AxisBc, 3>& bc, int n, double alpha, double beta) {
+  GlobalGrid g;
+  g.n = {n, n, n};
+  g.bc = bc;
+  const double dx = 1.0 / n;
+  std::array<Mode, 3> m{mode_for(bc[0]), mode_for(bc[1]), mode_for(bc[2])};
+  const double k2 = m[0].k * m[0].k + m[1].k * m[1].k + m[2].k * m[2].k;
+  std::vector<double> exact(g.size()), f(g.size());
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::array<int, 3> idx{i, j, k};
+        double v = 1.0;
+        for (int a = 0; a < 3; ++a) {
+          const double x = (idx[std::size_t(a)] + (bc[std::size_t(a)].location == Location::Cell ? 0.5 : 1.0)) * dx;
+          v *= m[std::size_t(a)].f(m[std::size_t(a)].k, x);
+        }
+        exact[g.index(i, j, k)] = v;
+        f[g.index(i, j, k)] = (alpha - beta * k2) * v;  // (alpha + beta ∇²) v
+      }
+  const std::vector<double> phi = solve_global(g, f, alpha, beta, dx);
+  double err = 0.0;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        if (g.is_unknown(i, j, k)) err = std::max(err, std::abs(phi[g.index(i, j, k)] - exact[g.index(i, j, k)]));
+  return err;
+}
+
+void check_order(const std::array<AxisBc, 3>& bc) {
+  for (const auto& [alpha, beta] : {std::pair{0.0, 1.0}, std::pair{1.0, -0.05}}) {
+    const double e16 = manufactured_error(bc, 16, alpha, beta);
+    const double e32 = manufactured_error(bc, 32, alpha, beta);
+    const double order = std::log2(e16 / e32);
+    worst().order_min = std::min(worst().order_min, order);
+    worst().order_max = std::max(worst().order_max, order);
+    EXPECT_GT(order, 1.9) << name(bc) << " alpha " << alpha << ": e16 " << e16 << " e32 " << e32;
+    EXPECT_LT(order, 2.1) << name(bc) << " alpha " << alpha;
+    EXPECT_LT(e32, 0.05) << name(bc);
+  }
+}
+
+TEST(PoissonConvergence, SecondOrderForEachPairOnEachAxis) {
+  for (int a = 0; a < 3; ++a)
+    for (const auto& pair : kCellPairs) {
+      std::array<AxisBc, 3> bc{kCellPairs[0], kCellPairs[1], kCellPairs[0]};  // P, NN, P
+      bc[std::size_t(a)] = pair;
+      check_order(bc);
+    }
+  for (int a = 0; a < 3; ++a)
+    for (const auto& face : kFacePairs) {
+      std::array<AxisBc, 3> bc{kCellPairs[2], kCellPairs[2], kCellPairs[0]};  // DD, DD, P
+      bc[std::size_t(a)] = face;
+      check_order(bc);
+    }
+  worst().print("convergence");
+}
+
+}  // namespace
