@@ -1,0 +1,9 @@
+# fsi_solid: bond-based peridynamics (lattice, bonds, PMB material, kernels, integrator,
+# contact, markers, decomposition, output) and the fsi-solid program.
+file(GLOB fsi_solid_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(fsi_solid STATIC ${fsi_solid_sources})
+target_include_directories(fsi_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fsi_solid PUBLIC MPI::MPI_CXX Eigen3::Eigen fsi_common ${HDF5_C_LIBRARIES})
+
+add_executable(fsi-solid app/main.cpp)
+target_link_libraries(fsi-solid PRIVATE fsi_solid)

@@ -1,0 +1,21 @@
+#pragma once
+// The bond loop: for every owned particle, the PMB force density summed over its bond row
+// (partners in global-id order), the tension-only breaking check and the damage bookkeeping
+// in one pass. No virtual calls, no branches on the bond state: a broken bond has weight 0,
+// a no-fail bond a negative weight (|ω| enters the force).
+#include <cstdint>
+
+namespace fsi::solid {
+
+class SolidModel;
+
+struct BondPass {
+  std::int64_t newly_broken = 0;  // directed bonds broken in this pass
+  double fracture_energy = 0.0;   // J: Σ over them of (c s0² |ξ| |ω| / 4) V² (energy at s0)
+};
+
+// Overwrites m.fx/fy/fz with the bond force densities and m.damage; breaks bonds when
+// m.params.breaking. Updates m.broken_bonds, m.fracture_energy_local, m.bonds_changed.
+BondPass compute_bond_forces(SolidModel& m);
+
+}  // namespace fsi::solid

@@ -1,0 +1,18 @@
+#pragma once
+// Checkpoints: positions, velocities and bond weights in global-id order (bond rows are sorted
+// by partner id and ranks own contiguous id blocks, so the concatenated rank arrays are the
+// global arrays), plus time, step and the broken-bond counters. Rank 0 writes one binary file
+// atomically (temporary + rename). A restart rebuilds the model from the scene, reads the file
+// (any rank count) and recomputes the forces from the restored state, which reproduces the
+// forces of the uninterrupted run bit for bit: the same positions and bond weights give the
+// same sums, and no bond can break again.
+#include <filesystem>
+
+namespace fsi::solid {
+
+class SolidModel;
+
+void write_checkpoint(const SolidModel& m, const std::filesystem::path& path);  // collective
+void read_checkpoint(SolidModel& m, const std::filesystem::path& path);         // collective
+
+}  // namespace fsi::solid

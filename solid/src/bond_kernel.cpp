@@ -1,0 +1,82 @@
+#include "fsi/solid/bond_kernel.hpp"
+
+#include <cmath>
+
+#include "fsi/solid/model.hpp"
+
+namespace fsi::solid {
+
+namespace {
+
+template <bool Break>
+BondPass bond_loop(SolidModel& m) {
+  const std::int64_t* __restrict row = m.bonds.row.data();
+  const std::int32_t* __restrict nbr = m.bonds.nbr.data();
+  const std::uint16_t* __restrict off = m.bonds.off.data();
+  float* __restrict wb = m.bonds.w.data();
+  const double* __restrict len = m.stencil.length.data();
+  const double* __restrict inv_len = m.stencil.inv_length.data();
+  const double* __restrict x = m.x.data();
+  const double* __restrict y = m.y.data();
+  const double* __restrict z = m.z.data();
+  double* __restrict fx = m.fx.data();
+  double* __restrict fy = m.fy.data();
+  double* __restrict fz = m.fz.data();
+  double* __restrict damage = m.damage.data();
+  const double* __restrict wtot = m.weight_total.data();
+  const double cV = m.material.c * m.volume;
+  const double s0 = m.material.s0;
+  std::int64_t broken = 0;
+  double broken_lw = 0.0;  // Σ |ξ| |ω| of the bonds broken now
+  const std::int32_t n = m.n_own;
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i];
+    double ax = 0.0, ay = 0.0, az = 0.0, intact = 0.0;
+    std::int32_t nb = 0;
+    double lw = 0.0;
+    const std::int64_t b1 = row[i + 1];
+    for (std::int64_t b = row[i]; b < b1; ++b) {
+      const std::int32_t j = nbr[b];
+      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double L = len[off[b]];
+      const double s = (r - L) * inv_len[off[b]];
+      float w = wb[b];
+      if constexpr (Break) {
+        const bool brk = (w > 0.0f) & (s > s0);
+        nb += brk;
+        lw += brk ? L * double(w) : 0.0;
+        w = brk ? 0.0f : w;
+        wb[b] = w;
+      }
+      const double aw = std::fabs(double(w));
+      const double coef = aw * s / r;
+      ax += coef * dx;
+      ay += coef * dy;
+      az += coef * dz;
+      intact += aw;
+    }
+    fx[i] = cV * ax;
+    fy[i] = cV * ay;
+    fz[i] = cV * az;
+    damage[i] = wtot[i] > 0.0 ? 1.0 - intact / wtot[i] : 0.0;
+    broken += nb;
+    broken_lw += lw;
+  }
+  BondPass pass;
+  pass.newly_broken = broken;
+  pass.fracture_energy = 0.25 * m.material.c * m.material.s0 * m.material.s0 * m.volume * m.volume * broken_lw;
+  return pass;
+}
+
+}  // namespace
+
+BondPass compute_bond_forces(SolidModel& m) {
+  const BondPass pass = m.params.breaking ? bond_loop<true>(m) : bond_loop<false>(m);
+  m.broken_bonds += pass.newly_broken;
+  m.fracture_energy_local += pass.fracture_energy;
+  if (pass.newly_broken > 0) m.bonds_changed = true;
+  return pass;
+}
+
+}  // namespace fsi::solid

@@ -1,0 +1,147 @@
+#include "fsi/solid/driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "fsi/error.hpp"
+#include "fsi/output.hpp"
+#include "fsi/solid/checkpoint.hpp"
+#include "fsi/solid/diagnostics.hpp"
+#include "fsi/solid/integrator.hpp"
+#include "fsi/solid/model.hpp"
+#include "fsi/solid/particle_output.hpp"
+#include "fsi/solid/schema.hpp"
+#include "fsi/timer.hpp"
+
+namespace fsi::solid {
+
+namespace {
+struct Args {
+  std::string scene;
+  std::filesystem::path out = "out";
+  std::vector<std::string> overrides;
+  bool check = false;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw UserError("fsi-solid: " + s + " needs a value");
+      return argv[++i];
+    };
+    if (s == "--out")
+      a.out = next();
+    else if (s == "--set")
+      a.overrides.push_back(next());
+    else if (s == "--check")
+      a.check = true;
+    else if (s == "-h" || s == "--help")
+      throw UserError("usage: fsi-solid SCENE --out DIR [--set key=value]... [--check]");
+    else if (!s.empty() && s[0] == '-')
+      throw UserError("fsi-solid: unknown option " + s);
+    else if (a.scene.empty())
+      a.scene = s;
+    else
+      throw UserError("fsi-solid: more than one scene file given");
+  }
+  if (a.scene.empty()) throw UserError("usage: fsi-solid SCENE --out DIR [--set key=value]... [--check]");
+  return a;
+}
+
+void run(const Args& args, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  config::Scene scene = config::Scene::load(args.scene, args.overrides);
+  scene.validate(solid_schema(), {"*"});
+  SolidParams params = params_from_scene(scene);
+  const config::Table t = scene.table("solid");
+  if (args.check) {
+    SolidModel model(params, comm);  // geometry and dt checks
+    if (rank == 0)
+      std::cout << "fsi-solid: scene OK: " << model.lattice.size() << " particles, dt = " << model.dt << " s\n";
+    return;
+  }
+  const double t_end = t.real("t_end");
+  const double out_every = t.real("output_interval");
+  const double ckpt_every = t.real("checkpoint_interval");
+  const long diag_every = long(t.integer("diagnostics_interval"));
+  const std::string restart = t.string("restart");
+  if (rank == 0) {
+    std::filesystem::create_directories(args.out);
+    write_file_atomic(args.out / "scene.resolved.toml", scene.to_toml());
+  }
+  MPI_Barrier(comm);
+
+  Stopwatch wall;
+  wall.start();
+  SolidModel model(params, comm);
+  if (!restart.empty()) read_checkpoint(model, restart);
+  VelocityVerlet verlet(model);
+  ParticleOutput output(model, args.out);
+  std::unique_ptr<CsvWriter> history;
+  if (rank == 0)
+    history = std::make_unique<CsvWriter>(
+        args.out / "history.csv",
+        std::vector<std::string>{"time", "step", "kinetic", "elastic", "fracture", "broken_bonds", "max_damage"});
+  auto record = [&] {
+    const Energies e = energies(model);
+    double dmax = 0.0, g = 0.0;
+    for (double d : model.damage) dmax = std::max(dmax, d);
+    MPI_Allreduce(&dmax, &g, 1, MPI_DOUBLE, MPI_MAX, comm);
+    const auto broken = model.global_broken_bonds();
+    if (history)
+      history->row({model.time, double(model.step), e.kinetic, e.elastic, e.fracture, double(broken), g});
+  };
+  if (rank == 0)
+    std::cout << "fsi-solid: " << model.lattice.size() << " particles, " << model.bonds.size()
+              << " directed bonds on rank 0, dt = " << model.dt << " s (limit " << model.dt_limit << " s)\n";
+  record();
+  double next_out = out_every > 0.0 ? model.time + out_every : t_end;
+  double next_ckpt = ckpt_every > 0.0 ? model.time + ckpt_every : 2.0 * t_end + 1.0;
+  if (restart.empty()) output.write();
+  while (model.time < t_end * (1.0 - 1e-14)) {
+    const double t_next = std::min({t_end, next_out, next_ckpt, model.time + double(diag_every) * model.dt});
+    verlet.advance(t_next);
+    record();
+    if (model.time >= next_out * (1.0 - 1e-14)) {
+      output.write();
+      next_out += out_every > 0.0 ? out_every : t_end;
+    }
+    if (model.time >= next_ckpt * (1.0 - 1e-14)) {
+      write_checkpoint(model, args.out / "checkpoint.bin");
+      next_ckpt += ckpt_every;
+    }
+  }
+  wall.stop();
+  if (rank == 0)
+    std::cout << "fsi-solid: reached t = " << model.time << " s in " << model.step << " steps, "
+              << wall.seconds() << " s wall\n";
+}
+}  // namespace
+
+int run_main(int argc, char** argv, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  try {
+    run(parse_args(argc, argv), comm);
+    return 0;
+  } catch (const UserError& e) {
+    if (rank == 0) std::cerr << "fsi-solid: error: " << e.what() << "\n";
+    return 1;
+  } catch (const BlowUpError& e) {
+    std::cerr << "fsi-solid: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "fsi-solid: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}
+
+}  // namespace fsi::solid

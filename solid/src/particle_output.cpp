@@ -1,0 +1,56 @@
+#include "fsi/solid/particle_output.hpp"
+
+#include <cstdio>
+
+#include "fsi/h5_writer.hpp"
+#include "fsi/solid/diagnostics.hpp"
+#include "fsi/solid/model.hpp"
+
+namespace fsi::solid {
+
+ParticleOutput::ParticleOutput(const SolidModel& m, std::filesystem::path dir) : m_(m), dir_(std::move(dir)) {
+  if (m_.rank == 0) series_ = std::make_unique<XdmfSeries>(dir_ / "particles.xmf", false);
+}
+
+void ParticleOutput::write() {
+  const auto n = std::size_t(m_.n_own);
+  ux_.resize(n);
+  uy_.resize(n);
+  uz_.resize(n);
+  id_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ux_[i] = m_.x[i] - m_.X0[i];
+    uy_[i] = m_.y[i] - m_.Y0[i];
+    uz_[i] = m_.z[i] - m_.Z0[i];
+  }
+  particle_stress(m_, sigma_, smax_);
+  std::vector<std::int64_t> ids(m_.gid.begin(), m_.gid.begin() + std::ptrdiff_t(n));
+  char name[64];
+  std::snprintf(name, sizeof(name), "particles_%06d.h5", count_++);
+  const PointBlock block = make_point_block(m_.comm, n);
+  const auto own = [&](const std::vector<double>& v) { return std::span<const double>(v.data(), n); };
+  H5SnapshotWriter w(m_.comm, dir_ / name);
+  w.set_attribute("time", m_.time);
+  w.set_attribute("step", std::int64_t(m_.step));
+  w.write_points_vec3("particles/position", block, own(m_.x), own(m_.y), own(m_.z));
+  w.write_points_vec3("particles/displacement", block, ux_, uy_, uz_);
+  w.write_points_vec3("particles/velocity", block, own(m_.vx), own(m_.vy), own(m_.vz));
+  w.write_points("particles/damage", block, own(m_.damage));
+  w.write_points("particles/max_principal_stress", block, own(smax_));
+  w.write_points("particles/id", block, std::span<const std::int64_t>(ids));
+  w.close();
+  if (m_.rank == 0) {
+    XdmfPointSet ps;
+    ps.name = "particles";
+    ps.count = block.global;
+    ps.positions_dataset = "particles/position";
+    ps.attributes = {XdmfAttribute::vector("displacement", "particles/displacement"),
+                     XdmfAttribute::vector("velocity", "particles/velocity"),
+                     XdmfAttribute::scalar("damage", "particles/damage"),
+                     XdmfAttribute::scalar("max_principal_stress", "particles/max_principal_stress"),
+                     XdmfAttribute::int_scalar("id", "particles/id")};
+    series_->add({m_.time, dir_ / name, {ps}});
+  }
+}
+
+}  // namespace fsi::solid

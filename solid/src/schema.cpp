@@ -1,0 +1,86 @@
+#include "fsi/solid/schema.hpp"
+
+namespace fsi::solid {
+
+namespace {
+using config::Param;
+using config::Section;
+using config::Type;
+
+std::vector<Param> shape_params() {
+  return {
+      {"kind", Type::String, "\"box\"", "", "shape kind", {}, {}, {"box", "sphere", "cylinder"}},
+      {"min", Type::RealList, "[0.0, 0.0, 0.0]", "m", "box: lower corner"},
+      {"max", Type::RealList, "[0.0, 0.0, 0.0]", "m", "box: upper corner"},
+      {"center", Type::RealList, "[0.0, 0.0, 0.0]", "m", "sphere: centre"},
+      {"radius", Type::Real, "0.0", "m", "sphere/cylinder: radius", 0.0},
+      {"p0", Type::RealList, "[0.0, 0.0, 0.0]", "m", "cylinder: first axis end point"},
+      {"p1", Type::RealList, "[0.0, 0.0, 1.0]", "m", "cylinder: second axis end point"},
+  };
+}
+}  // namespace
+
+const config::Schema& solid_schema() {
+  static const config::Schema schema = [] {
+    Section solid{"solid", "Bond-based peridynamic solid (PMB material, velocity Verlet).", {}};
+    solid.params = {
+        {"dimension", Type::Int, "3", "", "3 = 3D lattice; 2 = one layer in the plane z = 0", 2, 3},
+        {"plane", Type::String, "\"stress\"", "", "2D only: plane stress or plane strain", {}, {},
+         {"stress", "strain"}},
+        {"thickness", Type::Real, "0.0", "m", "2D only: plate thickness (0 = spacing)", 0.0},
+        {"spacing", Type::Real, "1.5625e-3", "m", "lattice spacing Δ_s (particle volume Δ_s³)", 0.0,
+         {}, {}, true},
+        {"horizon_factor", Type::Real, "3.0", "", "m = δ/Δ_s (bonds up to δ, tolerance 1e-9)", 1.0, 6.0},
+        {"density", Type::Real, "2500.0", "kg/m^3", "mass density ρ_s", 0.0, {}, {}, true},
+        {"youngs_modulus", Type::Real, "1e9", "Pa", "Young's modulus E (PMB: ν = 1/4 in 3D)", 0.0, {},
+         {}, true},
+        {"fracture_energy", Type::Real, "10.0", "J/m^2", "critical energy release rate G0", 0.0, {}, {},
+         true},
+        {"critical_stretch", Type::Real, "0.0", "", "s0 given directly (0 = from G0, DESIGN.md §4)", 0.0},
+        {"partial_volume", Type::Bool, "false", "", "weight bonds by the neighbour-cell volume inside "
+                                                    "the horizon (bonds up to δ + Δ_s/2)"},
+        {"surface_correction", Type::Bool, "false", "", "energy-based surface correction factors"},
+        {"breaking", Type::Bool, "true", "", "tension-only irreversible bond breaking at s > s0"},
+        {"renumber", Type::String, "\"morton\"", "", "particle order", {}, {}, {"morton", "none"}},
+        {"contact", Type::Bool, "false", "", "short-range repulsion between particles without an intact "
+                                             "bond and against [[solid.wall]]s"},
+        {"contact_stiffness", Type::Real, "15.0", "", "contact stiffness k = factor · c0 (LAMMPS PERI: 15)",
+         0.0},
+        {"contact_skin", Type::Real, "0.3", "", "contact list skin as a fraction of Δ_s", 0.0, 2.0},
+        {"damping", Type::Real, "0.0", "1/s", "mass-proportional viscous damping α: f = -ρ α v", 0.0},
+        {"dt", Type::Real, "0.0", "s", "time step (0 = dt_safety × Silling–Askari limit)", 0.0},
+        {"dt_safety", Type::Real, "0.8", "", "safety factor on the stable step", 0.0, 10.0, {}, true},
+        {"allow_unstable_dt", Type::Bool, "false", "", "accept dt or dt_safety above the stable limit"},
+        {"t_end", Type::Real, "0.0", "s", "standalone run: end time", 0.0},
+        {"output_interval", Type::Real, "0.0", "s", "standalone run: HDF5 particle output period (0 = end "
+                                                    "only)", 0.0},
+        {"checkpoint_interval", Type::Real, "0.0", "s", "standalone run: checkpoint period (0 = none)", 0.0},
+        {"diagnostics_interval", Type::Int, "100", "", "steps between history.csv rows", 1},
+        {"restart", Type::String, "\"\"", "", "checkpoint file to restart from (\"\" = fresh start)"},
+        {"blowup_velocity", Type::Real, "0.5", "", "blow-up guard: stop when |v| dt > factor · Δ_s", 0.0,
+         {}, {}, true},
+    };
+    Section shape{"solid.shape", "Geometry: shapes combined in file order (op add = union, subtract = "
+                                 "difference).",
+                  shape_params(), true};
+    shape.params.push_back({"op", Type::String, "\"add\"", "", "combine by union or difference", {}, {},
+                            {"add", "subtract"}});
+    Section region{"solid.region", "Named particle sets selected by a shape.", shape_params(), true};
+    region.params.push_back({"name", Type::String, "", "", "region name"});
+    region.params.push_back({"type", Type::String, "", "", "clamp: fixed; velocity: prescribed velocity; "
+                                                           "load: body force density; nofail: bonds never "
+                                                           "break; nomarker: never a surface marker",
+                             {}, {}, {"clamp", "velocity", "load", "nofail", "nomarker"}});
+    region.params.push_back({"velocity", Type::RealList, "[0.0, 0.0, 0.0]", "m/s", "type velocity"});
+    region.params.push_back(
+        {"force_density", Type::RealList, "[0.0, 0.0, 0.0]", "N/m^3", "type load: body force density"});
+    Section wall{"solid.wall", "Rigid planar walls for contact (active with solid.contact).",
+                 {{"point", Type::RealList, "[0.0, 0.0, 0.0]", "m", "a point on the wall"},
+                  {"normal", Type::RealList, "[0.0, 1.0, 0.0]", "", "normal pointing into the solid side"}},
+                 true};
+    return config::Schema{solid, shape, region, wall};
+  }();
+  return schema;
+}
+
+}  // namespace fsi::solid
