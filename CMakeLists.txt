@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 option(FSI_WERROR "Treat warnings as errors" OFF)
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 intrinsics with -march=native.
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(FSI_WERROR)
   add_compile_options(-Werror)
 endif()

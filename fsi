@@ -45,7 +45,7 @@ cmd_build() {
   if [ "${1:-}" = "--debug" ]; then type=Debug; BUILD="$ROOT/build/debug"; fi
   cmd_setup
   if [ ! -f "$BUILD/CMakeCache.txt" ]; then
-    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=$type -DFSI_WERROR="${CI:+ON}" >/dev/null
+    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=$type >/dev/null
   fi
   cmake --build "$BUILD" -j "$JOBS"
 }

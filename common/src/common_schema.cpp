@@ -27,6 +27,8 @@ const Schema& common_schema() {
            {"ranks", Type::Int, "1", "", "MPI ranks of this participant.", 1.0, 4096.0},
            {"role", Type::String, "\"solid\"", "", "Which side of the interface it is.", {}, {},
             {"fluid", "solid"}},
+           {"sends", Type::StringList, "[]", "",
+            "Interface fields it sends each window, as \"name:components\" (e.g. [\"force:3\"])."},
        },
        true},
       {"output",

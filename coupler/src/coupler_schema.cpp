@@ -58,6 +58,17 @@ const fsi::config::Schema& coupler_schema() {
            {"substeps_second", Type::Int, "0", "", "Substeps of the second participant (0 = unchanged).", 0.0},
        },
        true},
+      {"verification",
+       "Checks written to metrics.json ([[verification]]): a metric reported by a participant at the "
+       "end (\"NAME.metric\") or by the coupler (\"coupler.iterations_mean\", \"coupler.windows\", ...).",
+       {
+           {"metric", Type::String, "", "", "Metric name: participant.metric or coupler.metric."},
+           {"reference", Type::Real, "", "", "Reference value."},
+           {"tolerance", Type::Real, "0.0", "", "Tolerance (abs: absolute, rel: relative).", 0.0},
+           {"kind", Type::String, "\"rel\"", "", "Comparison.", {}, {}, {"abs", "rel", "at_most", "at_least"}},
+           {"name", Type::String, "\"\"", "", "Check name in metrics.json (default: the metric)."},
+       },
+       true},
   };
   return schema;
 }

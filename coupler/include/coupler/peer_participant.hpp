@@ -1,0 +1,30 @@
+#pragma once
+// The coupling schemes' Participant backed by the transport's PeerLink: converts window
+// requests into Advance commands and interface data between the two representations.
+#include <vector>
+
+#include "coupler/scheme_participant.hpp"
+#include "fsi/peer_link.hpp"
+
+namespace fsi::coupling {
+
+class PeerParticipant final : public Participant {
+ public:
+  // `sends`: the fields this participant sends back each window.
+  PeerParticipant(fsi::PeerLink& link, std::vector<fsi::FieldSpec> sends);
+  std::string name() const override { return link_.name(); }
+  void start_advance(const WindowRequest& request, const InterfaceData& in) override;
+  WindowResult finish_advance(InterfaceData& out) override;
+  fsi::PeerLink& link() { return link_; }
+
+ private:
+  fsi::PeerLink& link_;
+  std::vector<fsi::FieldSpec> sends_;
+  fsi::AdvanceCommand command_;
+  fsi::InterfaceData wire_in_, wire_out_;  // reused every window
+};
+
+// Parses "name:components" entries of [[participant]].sends (UserError on a malformed one).
+std::vector<fsi::FieldSpec> parse_field_specs(const std::vector<std::string>& entries);
+
+}  // namespace fsi::coupling

@@ -1,0 +1,60 @@
+#include <sstream>
+
+#include "coupler/coupler_driver.hpp"
+#include "coupler/coupler_schema.hpp"
+#include "coupler/peer_participant.hpp"
+#include "coupler/phase_plan.hpp"
+#include "fsi/error.hpp"
+#include "fsi/output.hpp"
+
+namespace fsi::coupling {
+
+LaunchPlan check_scene(fsi::config::Scene& scene) {
+  const bool has_coupling = scene.has("coupling");
+  scene.validate(fsi::config::common_schema(), {"*"});
+  LaunchPlan plan;
+  std::vector<std::string> names;
+  for (const auto& p : scene.tables("participant")) {
+    const std::string name = p.string("name");
+    for (const auto& n : names)
+      if (n == name) p.fail("name", "two participants are named '" + name + "'");
+    for (const char* reserved : {"run", "participant", "output", "checkpoint", "coupling", "schedule",
+                                 "verification", "coupler"})
+      if (name == reserved) p.fail("name", "'" + name + "' is a reserved section name");
+    names.push_back(name);
+    parse_field_specs(p.strings("sends"));
+    plan.participants.push_back({name, p.string("program"), std::to_string(p.integer("ranks")), p.string("role")});
+  }
+  if (names.empty()) throw UserError(scene.file() + ": no [[participant]] given");
+  plan.launch = scene.table("run").string("launch");
+  plan.standalone = names.size() == 1 && !has_coupling;
+  if (plan.standalone) {
+    scene.validate({}, names);  // the top-level check only
+    return plan;
+  }
+  scene.validate(coupler_schema(), names);
+  if (names.size() != 2)
+    throw UserError(scene.file() + ": a coupled scene needs exactly two [[participant]] entries, found " +
+                    std::to_string(names.size()));
+  const auto c = scene.table("coupling");
+  const std::string first = c.string("first");
+  if (!first.empty() && first != names[0] && first != names[1])
+    c.fail("first", "'" + first + "' is not a participant (" + names[0] + ", " + names[1] + ")");
+  make_phases(scene);  // validates the schedule
+  return plan;
+}
+
+std::string LaunchPlan::json() const {
+  std::ostringstream j;
+  j << "{\"standalone\": " << (standalone ? "true" : "false") << ", \"launch\": \"" << launch
+    << "\", \"participants\": [";
+  for (std::size_t i = 0; i < participants.size(); ++i) {
+    const auto& p = participants[i];
+    j << (i ? ", " : "") << "{\"name\": \"" << json_escape(p[0]) << "\", \"program\": \"" << json_escape(p[1])
+      << "\", \"ranks\": " << p[2] << ", \"role\": \"" << p[3] << "\"}";
+  }
+  j << "]}";
+  return j.str();
+}
+
+}  // namespace fsi::coupling
