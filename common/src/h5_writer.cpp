@@ -3,6 +3,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <system_error>
 #include <type_traits>
@@ -41,23 +42,27 @@ using Attribute = Handle<H5Aclose>;
 using Type = Handle<H5Tclose>;
 using Plist = Handle<H5Pclose>;
 
-void check_h5(herr_t status, const std::string& what, const std::filesystem::path& file) {
+// The message is built only on failure: the write path allocates nothing of its own.
+void check_h5(herr_t status, const char* what, const std::filesystem::path& file,
+              const std::string& name = {}) {
   if (status < 0)
-    throw UserError("HDF5 failed to " + what + " in " + file.string() +
+    throw UserError("HDF5 failed to " + std::string(what) +
+                    (name.empty() ? "" : " '" + name + "'") + " in " + file.string() +
                     " (see the HDF5 error stack above; is the disk full or the path wrong?)");
 }
 
-hid_t check_id(hid_t id, const std::string& what, const std::filesystem::path& file) {
-  check_h5(id < 0 ? -1 : 0, what, file);
+hid_t check_id(hid_t id, const char* what, const std::filesystem::path& file,
+               const std::string& name = {}) {
+  check_h5(id < 0 ? -1 : 0, what, file, name);
   return id;
 }
 
 // Creates dataset `name` of `rank` dims; throws UserError on failure (e.g. the name exists).
-hid_t create_dataset(hid_t file, hid_t lcpl, const std::string& name, int rank,
-                     const hsize_t* dims, hid_t type, const std::filesystem::path& path) {
-  Space space(check_id(H5Screate_simple(rank, dims, nullptr), "create dataspace for " + name, path));
+hid_t create_dataset(hid_t file, hid_t lcpl, const std::string& name, int rank, const hsize_t* dims,
+                     hid_t type, const std::filesystem::path& path) {
+  Space space(check_id(H5Screate_simple(rank, dims, nullptr), "create dataspace for", path, name));
   return check_id(H5Dcreate2(file, name.c_str(), type, space.get(), lcpl, H5P_DEFAULT, H5P_DEFAULT),
-                  "create dataset '" + name + "' (does it exist already?)", path);
+                  "create dataset (does it exist already?)", path, name);
 }
 
 // A hyperslab selection of a dataspace; an empty count selects nothing (ranks without data
@@ -81,7 +86,10 @@ void write_selection(hid_t dset, hid_t dxpl, hid_t type, int file_rank, const hs
                      const hsize_t* mem_dims, const hsize_t* mem_start, const hsize_t* mem_count,
                      const void* buffer, const std::string& name,
                      const std::filesystem::path& path) {
-  Space file_space(check_id(H5Dget_space(dset), "get dataspace of " + name, path));
+  Space file_space(check_id(H5Dget_space(dset), "get dataspace of", path, name));
+  // A zero-length dataset has no storage to write to (HDF5 fails with an address overflow);
+  // every rank sees the same global size, so all skip together.
+  if (H5Sget_simple_extent_npoints(file_space.get()) == 0) return;
   select(file_space.get(), start, stride, count, file_rank, path);
   // HDF5 rejects zero-sized memory spaces and null buffers even for empty selections, so an
   // empty rank uses a one-element space with nothing selected and a dummy pointer.
@@ -89,34 +97,35 @@ void write_selection(hid_t dset, hid_t dxpl, hid_t type, int file_rank, const hs
   const hsize_t one = 1;
   hsize_t n = 1;
   for (int d = 0; d < mem_rank; ++d) n *= mem_count[d];
-  Space mem_space(check_id(n == 0 ? H5Screate_simple(1, &one, nullptr)
-                                  : H5Screate_simple(mem_rank, mem_dims, nullptr),
-                           "create memory dataspace", path));
+  Space mem_space(check_id(
+      n == 0 ? H5Screate_simple(1, &one, nullptr) : H5Screate_simple(mem_rank, mem_dims, nullptr),
+      "create memory dataspace", path));
   if (n == 0) {
     check_h5(H5Sselect_none(mem_space.get()), "select nothing", path);
     buffer = &dummy;
   } else {
     select(mem_space.get(), mem_start, nullptr, mem_count, mem_rank, path);
   }
-  check_h5(H5Dwrite(dset, type, mem_space.get(), file_space.get(), dxpl, buffer),
-           "write dataset '" + name + "'", path);
+  check_h5(H5Dwrite(dset, type, mem_space.get(), file_space.get(), dxpl, buffer), "write dataset",
+           path, name);
 }
 
 void write_attribute(hid_t file, const std::string& name, hid_t type, const void* value,
                      const std::filesystem::path& path) {
   if (H5Aexists(file, name.c_str()) > 0)
-    check_h5(H5Adelete(file, name.c_str()), "replace attribute " + name, path);
+    check_h5(H5Adelete(file, name.c_str()), "replace attribute", path, name);
   Space space(check_id(H5Screate(H5S_SCALAR), "create attribute space", path));
-  Attribute attr(check_id(H5Acreate2(file, name.c_str(), type, space.get(), H5P_DEFAULT,
-                                     H5P_DEFAULT),
-                          "create attribute " + name, path));
-  check_h5(H5Awrite(attr.get(), type, value), "write attribute " + name, path);
+  Attribute attr(
+      check_id(H5Acreate2(file, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+               "create attribute", path, name));
+  check_h5(H5Awrite(attr.get(), type, value), "write attribute", path, name);
 }
 
-void require_size(std::size_t have, std::uint64_t want, const std::string& name) {
+void require_size(std::size_t have, std::uint64_t want, const std::string& name,
+                  const char* part = "") {
   if (have != want)
-    throw std::invalid_argument("H5SnapshotWriter: '" + name + "' got " + std::to_string(have) +
-                                " values, expected " + std::to_string(want));
+    throw std::invalid_argument("H5SnapshotWriter: '" + name + part + "' got " +
+                                std::to_string(have) + " values, expected " + std::to_string(want));
 }
 
 }  // namespace
@@ -162,8 +171,11 @@ H5SnapshotWriter::H5SnapshotWriter(MPI_Comm comm, std::filesystem::path path)
     throw UserError("cannot create HDF5 file " + tmp_path_.string() +
                     ": does the output directory exist and is it writable?");
   dxpl_ = H5Pcreate(H5P_DATASET_XFER);
+  dxpl_indep_ = H5Pcreate(H5P_DATASET_XFER);
   lcpl_ = H5Pcreate(H5P_LINK_CREATE);
-  if (dxpl_ < 0 || lcpl_ < 0 || H5Pset_dxpl_mpio(dxpl_, H5FD_MPIO_COLLECTIVE) < 0 ||
+  if (dxpl_ < 0 || dxpl_indep_ < 0 || lcpl_ < 0 ||
+      H5Pset_dxpl_mpio(dxpl_, H5FD_MPIO_COLLECTIVE) < 0 ||
+      H5Pset_dxpl_mpio(dxpl_indep_, H5FD_MPIO_INDEPENDENT) < 0 ||
       H5Pset_create_intermediate_group(lcpl_, 1) < 0) {
     release();
     throw UserError("cannot set up HDF5 property lists for " + tmp_path_.string());
@@ -175,8 +187,9 @@ H5SnapshotWriter::~H5SnapshotWriter() { release(); }
 void H5SnapshotWriter::release() noexcept {
   if (lcpl_ >= 0) H5Pclose(lcpl_);
   if (dxpl_ >= 0) H5Pclose(dxpl_);
+  if (dxpl_indep_ >= 0) H5Pclose(dxpl_indep_);
   if (file_ >= 0) H5Fclose(file_);
-  lcpl_ = dxpl_ = file_ = -1;
+  lcpl_ = dxpl_ = dxpl_indep_ = file_ = -1;
 }
 
 void H5SnapshotWriter::set_attribute(const std::string& name, double value) {
@@ -211,6 +224,29 @@ void H5SnapshotWriter::write_grid(const std::string& name, const GridBlock& bloc
                   mem_start, count, data.data(), name, path_);
 }
 
+void H5SnapshotWriter::write_grid_vec3(const std::string& name, const GridBlock& block,
+                                       std::span<const double> x, std::span<const double> y,
+                                       std::span<const double> z) {
+  block.check();
+  require_size(x.size(), block.memory_size(), name, " (x)");
+  require_size(y.size(), block.memory_size(), name, " (y)");
+  require_size(z.size(), block.memory_size(), name, " (z)");
+  const hsize_t dims[4] = {block.global[2], block.global[1], block.global[0], 3};
+  const hsize_t count[4] = {block.local[2], block.local[1], block.local[0], 1};
+  const hsize_t mem_dims[3] = {block.local[2] + 2 * block.ghost[2],
+                               block.local[1] + 2 * block.ghost[1],
+                               block.local[0] + 2 * block.ghost[0]};
+  const hsize_t mem_start[3] = {block.ghost[2], block.ghost[1], block.ghost[0]};
+  Dataset dset(create_dataset(file_, lcpl_, name, 4, dims, H5T_NATIVE_DOUBLE, path_));
+  // One collective write per component: the file selection is component c of this block.
+  const double* components[3] = {x.data(), y.data(), z.data()};
+  for (hsize_t c = 0; c < 3; ++c) {
+    const hsize_t start[4] = {block.offset[2], block.offset[1], block.offset[0], c};
+    write_selection(dset.get(), dxpl_, H5T_NATIVE_DOUBLE, 4, start, nullptr, count, 3, mem_dims,
+                    mem_start, count, components[c], name, path_);
+  }
+}
+
 void H5SnapshotWriter::write_points(const std::string& name, const PointBlock& block,
                                     std::span<const double> data) {
   require_size(data.size(), block.local, name);
@@ -225,8 +261,8 @@ void H5SnapshotWriter::write_points(const std::string& name, const PointBlock& b
   require_size(data.size(), block.local, name);
   const hsize_t dims = block.global, start = block.offset, count = block.local, zero = 0;
   Dataset dset(create_dataset(file_, lcpl_, name, 1, &dims, H5T_NATIVE_INT64, path_));
-  write_selection(dset.get(), dxpl_, H5T_NATIVE_INT64, 1, &start, nullptr, &count, 1, &count,
-                  &zero, &count, data.data(), name, path_);
+  write_selection(dset.get(), dxpl_, H5T_NATIVE_INT64, 1, &start, nullptr, &count, 1, &count, &zero,
+                  &count, data.data(), name, path_);
 }
 
 void H5SnapshotWriter::write_points_vec3(const std::string& name, const PointBlock& block,
@@ -237,16 +273,16 @@ void H5SnapshotWriter::write_points_vec3(const std::string& name, const PointBlo
   const hsize_t count[2] = {block.local, 3};
   const hsize_t zero[2] = {0, 0};
   Dataset dset(create_dataset(file_, lcpl_, name, 2, dims, H5T_NATIVE_DOUBLE, path_));
-  write_selection(dset.get(), dxpl_, H5T_NATIVE_DOUBLE, 2, start, nullptr, count, 2, count,
-                  zero, count, xyz.data(), name, path_);
+  write_selection(dset.get(), dxpl_, H5T_NATIVE_DOUBLE, 2, start, nullptr, count, 2, count, zero,
+                  count, xyz.data(), name, path_);
 }
 
 void H5SnapshotWriter::write_points_vec3(const std::string& name, const PointBlock& block,
                                          std::span<const double> x, std::span<const double> y,
                                          std::span<const double> z) {
-  require_size(x.size(), block.local, name + " (x)");
-  require_size(y.size(), block.local, name + " (y)");
-  require_size(z.size(), block.local, name + " (z)");
+  require_size(x.size(), block.local, name, " (x)");
+  require_size(y.size(), block.local, name, " (y)");
+  require_size(z.size(), block.local, name, " (z)");
   const hsize_t dims[2] = {block.global, 3};
   const hsize_t count[2] = {block.local, 1};
   const hsize_t stride[2] = {1, 1};
@@ -256,8 +292,29 @@ void H5SnapshotWriter::write_points_vec3(const std::string& name, const PointBlo
   const double* columns[3] = {x.data(), y.data(), z.data()};
   for (hsize_t c = 0; c < 3; ++c) {
     const hsize_t start[2] = {block.offset, c};
-    write_selection(dset.get(), dxpl_, H5T_NATIVE_DOUBLE, 2, start, stride, count, 1,
-                    &mem_count, &zero, &mem_count, columns[c], name, path_);
+    write_selection(dset.get(), dxpl_, H5T_NATIVE_DOUBLE, 2, start, stride, count, 1, &mem_count,
+                    &zero, &mem_count, columns[c], name, path_);
+  }
+}
+
+void H5SnapshotWriter::write_point_indices(const std::string& name, const PointBlock& block) {
+  const hsize_t dims = block.global;
+  Dataset dset(create_dataset(file_, lcpl_, name, 1, &dims, H5T_NATIVE_INT64, path_));
+  if (block.global == 0) return;
+  Space file_space(check_id(H5Dget_space(dset.get()), "get dataspace of", path_, name));
+  constexpr hsize_t chunk = 2048;
+  std::int64_t buffer[chunk];
+  Space mem_space(
+      check_id(H5Screate_simple(1, &chunk, nullptr), "create memory dataspace", path_, name));
+  for (hsize_t done = 0; done < block.local; done += chunk) {
+    const hsize_t n = std::min<hsize_t>(chunk, block.local - done);
+    const hsize_t start = block.offset + done, zero = 0;
+    for (hsize_t i = 0; i < n; ++i) buffer[i] = static_cast<std::int64_t>(start + i);
+    select(file_space.get(), &start, nullptr, &n, 1, path_);
+    select(mem_space.get(), &zero, nullptr, &n, 1, path_);
+    check_h5(H5Dwrite(dset.get(), H5T_NATIVE_INT64, mem_space.get(), file_space.get(), dxpl_indep_,
+                      buffer),
+             "write dataset", path_, name);
   }
 }
 
@@ -265,15 +322,16 @@ void H5SnapshotWriter::write_replicated(const std::string& name, std::span<const
   const hsize_t dims = values.size(), zero = 0;
   const hsize_t count = rank_ == 0 ? values.size() : 0;
   Dataset dset(create_dataset(file_, lcpl_, name, 1, &dims, H5T_NATIVE_DOUBLE, path_));
-  write_selection(dset.get(), dxpl_, H5T_NATIVE_DOUBLE, 1, &zero, nullptr, &count, 1, &dims,
-                  &zero, &count, values.data(), name, path_);
+  write_selection(dset.get(), dxpl_, H5T_NATIVE_DOUBLE, 1, &zero, nullptr, &count, 1, &dims, &zero,
+                  &count, values.data(), name, path_);
 }
 
 void H5SnapshotWriter::close() {
   if (file_ < 0) throw std::logic_error("H5SnapshotWriter::close called twice");
   H5Pclose(lcpl_);
   H5Pclose(dxpl_);
-  lcpl_ = dxpl_ = -1;
+  H5Pclose(dxpl_indep_);
+  lcpl_ = dxpl_ = dxpl_indep_ = -1;
   const herr_t status = H5Fclose(file_);  // collective: flushes and closes on every rank
   file_ = -1;
   int ok = status >= 0 ? 1 : 0;

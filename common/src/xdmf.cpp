@@ -15,12 +15,23 @@ std::string xml_escape(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -44,8 +55,8 @@ std::string h5_ref(const XdmfSnapshot& snap, const std::filesystem::path& xmf_di
   if (snap.h5_file.is_relative() == xmf_dir.is_relative() || xmf_dir.empty())
     rel = snap.h5_file.lexically_relative(xmf_dir);
   else
-    rel = std::filesystem::absolute(snap.h5_file).lexically_relative(
-        std::filesystem::absolute(xmf_dir));
+    rel = std::filesystem::absolute(snap.h5_file)
+              .lexically_relative(std::filesystem::absolute(xmf_dir));
   if (rel.empty()) rel = snap.h5_file;
   const std::string path = dataset.starts_with('/') ? dataset : "/" + dataset;
   return xml_escape(rel.generic_string() + ":" + path);
@@ -66,25 +77,13 @@ std::string data_item(const std::string& dims, XdmfAttribute::Number n, const st
 std::string attribute(const XdmfAttribute& a, const XdmfSnapshot& snap,
                       const std::filesystem::path& xmf_dir, const std::string& dims,
                       const std::string& center, int indent) {
-  using Kind = XdmfAttribute::Kind;
-  const std::size_t need = a.kind == Kind::Vector3FromScalars ? 3 : 1;
-  if (a.datasets.size() != need)
-    throw std::invalid_argument("XDMF attribute '" + a.name + "' needs " + std::to_string(need) +
-                                " dataset(s)");
-  const std::string type = a.kind == Kind::Scalar ? "Scalar" : "Vector";
-  std::string s = pad(indent) + "<Attribute Name=\"" + xml_escape(a.name) +
-                  "\" AttributeType=\"" + type + "\" Center=\"" + center + "\">\n";
-  if (a.kind == Kind::Scalar) {
-    s += data_item(dims, a.number, h5_ref(snap, xmf_dir, a.datasets[0]), indent + 2);
-  } else if (a.kind == Kind::Vector) {
-    s += data_item(dims + " 3", a.number, h5_ref(snap, xmf_dir, a.datasets[0]), indent + 2);
-  } else {
-    s += pad(indent + 2) + "<DataItem ItemType=\"Function\" Function=\"JOIN($0, $1, $2)\" " +
-         "Dimensions=\"" + dims + " 3\">\n";
-    for (const auto& d : a.datasets)
-      s += data_item(dims, a.number, h5_ref(snap, xmf_dir, d), indent + 4);
-    s += pad(indent + 2) + "</DataItem>\n";
-  }
+  if (a.dataset.empty())
+    throw std::invalid_argument("XDMF attribute '" + a.name + "' has no dataset");
+  const bool vector = a.kind == XdmfAttribute::Kind::Vector;
+  std::string s = pad(indent) + "<Attribute Name=\"" + xml_escape(a.name) + "\" AttributeType=\"" +
+                  (vector ? "Vector" : "Scalar") + "\" Center=\"" + center + "\">\n";
+  s += data_item(vector ? dims + " 3" : dims, a.number, h5_ref(snap, xmf_dir, a.dataset),
+                 indent + 2);
   s += pad(indent) + "</Attribute>\n";
   return s;
 }
@@ -102,12 +101,7 @@ std::string cell_attributes(const std::vector<XdmfAttribute>& attrs, const XdmfS
                             const std::filesystem::path& xmf_dir,
                             const std::array<std::uint64_t, 3>& cells, int indent) {
   std::string s;
-  for (const auto& a : attrs) {
-    if (a.kind == XdmfAttribute::Kind::Vector)
-      throw std::invalid_argument("XDMF grid attribute '" + a.name +
-                                  "': use vector_from_scalars for structured grids");
-    s += attribute(a, snap, xmf_dir, zyx(cells, 0), "Cell", indent);
-  }
+  for (const auto& a : attrs) s += attribute(a, snap, xmf_dir, zyx(cells, 0), "Cell", indent);
   return s;
 }
 
@@ -123,8 +117,8 @@ std::string grid_xml(const XdmfCoRectGrid& g, const XdmfSnapshot& snap,
        "Format=\"XML\">" + num(g.origin[2]) + " " + num(g.origin[1]) + " " + num(g.origin[0]) +
        "</DataItem>\n";
   s += pad(i4) + "<DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" " +
-       "Format=\"XML\">" + num(g.spacing[2]) + " " + num(g.spacing[1]) + " " +
-       num(g.spacing[0]) + "</DataItem>\n";
+       "Format=\"XML\">" + num(g.spacing[2]) + " " + num(g.spacing[1]) + " " + num(g.spacing[0]) +
+       "</DataItem>\n";
   s += pad(i2) + "</Geometry>\n";
   s += cell_attributes(g.attributes, snap, xmf_dir, g.cells, i2);
   s += pad(indent) + "</Grid>\n";
@@ -135,8 +129,7 @@ std::string grid_xml(const XdmfRectGrid& g, const XdmfSnapshot& snap,
                      const std::filesystem::path& xmf_dir, const std::string& time, int indent) {
   const int i2 = indent + 2, i4 = indent + 4;
   std::string s = grid_open(g.name, time, indent);
-  s += pad(i2) + "<Topology TopologyType=\"3DRectMesh\" Dimensions=\"" + zyx(g.cells, 1) +
-       "\"/>\n";
+  s += pad(i2) + "<Topology TopologyType=\"3DRectMesh\" Dimensions=\"" + zyx(g.cells, 1) + "\"/>\n";
   s += pad(i2) + "<Geometry GeometryType=\"VXVYVZ\">\n";
   for (int d = 0; d < 3; ++d)
     s += data_item(num(g.cells[d] + 1), XdmfAttribute::Number::Float64,
@@ -153,17 +146,19 @@ std::string grid_xml(const XdmfPointSet& g, const XdmfSnapshot& snap,
   const std::string n = num(g.count);
   std::string s = grid_open(g.name, time, indent);
   s += pad(i2) + "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
-       "\" NodesPerElement=\"1\"/>\n";
+       "\" NodesPerElement=\"1\"";
+  if (g.connectivity_dataset.empty()) {
+    s += "/>\n";
+  } else {
+    s += ">\n" + data_item(n, XdmfAttribute::Number::Int64,
+                           h5_ref(snap, xmf_dir, g.connectivity_dataset), i4);
+    s += pad(i2) + "</Topology>\n";
+  }
   s += pad(i2) + "<Geometry GeometryType=\"XYZ\">\n";
   s += data_item(n + " 3", XdmfAttribute::Number::Float64,
                  h5_ref(snap, xmf_dir, g.positions_dataset), i4);
   s += pad(i2) + "</Geometry>\n";
-  for (const auto& a : g.attributes) {
-    if (a.kind == XdmfAttribute::Kind::Vector3FromScalars)
-      throw std::invalid_argument("XDMF point attribute '" + a.name +
-                                  "': write an {N, 3} dataset and use vector()");
-    s += attribute(a, snap, xmf_dir, n, "Node", i2);
-  }
+  for (const auto& a : g.attributes) s += attribute(a, snap, xmf_dir, n, "Node", i2);
   s += pad(indent) + "</Grid>\n";
   return s;
 }
@@ -178,20 +173,13 @@ constexpr const char* kFooter = "  </Domain>\n</Xdmf>\n";
 }  // namespace
 
 XdmfAttribute XdmfAttribute::scalar(std::string name, std::string dataset) {
-  return {std::move(name), {std::move(dataset)}, Kind::Scalar, Number::Float64};
+  return {std::move(name), std::move(dataset), Kind::Scalar, Number::Float64};
 }
 XdmfAttribute XdmfAttribute::int_scalar(std::string name, std::string dataset) {
-  return {std::move(name), {std::move(dataset)}, Kind::Scalar, Number::Int64};
+  return {std::move(name), std::move(dataset), Kind::Scalar, Number::Int64};
 }
 XdmfAttribute XdmfAttribute::vector(std::string name, std::string dataset) {
-  return {std::move(name), {std::move(dataset)}, Kind::Vector, Number::Float64};
-}
-XdmfAttribute XdmfAttribute::vector_from_scalars(std::string name, std::string dx,
-                                                 std::string dy, std::string dz) {
-  return {std::move(name),
-          {std::move(dx), std::move(dy), std::move(dz)},
-          Kind::Vector3FromScalars,
-          Number::Float64};
+  return {std::move(name), std::move(dataset), Kind::Vector, Number::Float64};
 }
 
 std::string xdmf_snapshot_grid(const XdmfSnapshot& snap, const std::filesystem::path& xmf_dir,
@@ -207,15 +195,17 @@ std::string xdmf_snapshot_grid(const XdmfSnapshot& snap, const std::filesystem::
          "<Time Value=\"" + num(snap.time) + "\"/>\n";
   for (const auto& g : snap.grids)
     s += std::visit(
-        [&](const auto& grid) { return grid_xml(grid, snap, xmf_dir, collection ? "" : time, inner); },
+        [&](const auto& grid) {
+          return grid_xml(grid, snap, xmf_dir, collection ? "" : time, inner);
+        },
         g);
   if (collection) s += pad(indent) + "</Grid>\n";
   return s;
 }
 
 void write_xdmf_snapshot(const std::filesystem::path& xmf_path, const XdmfSnapshot& snap) {
-  const std::string doc = std::string(kHeader) +
-                          xdmf_snapshot_grid(snap, xmf_path.parent_path(), 4) + kFooter;
+  const std::string doc =
+      std::string(kHeader) + xdmf_snapshot_grid(snap, xmf_path.parent_path(), 4) + kFooter;
   write_file_atomic(xmf_path, doc);
 }
 

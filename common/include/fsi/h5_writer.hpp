@@ -74,9 +74,13 @@ class H5SnapshotWriter {
   // are created). `data` is this rank's array of block.memory_size() doubles, x fastest.
   void write_grid(const std::string& name, const GridBlock& block, std::span<const double> data);
 
+  // Structured-grid 3-vector from three component arrays laid out like write_grid's: dataset
+  // {nz, ny, nx, 3} (what XDMF Vector attributes expect), written column by column (no copy).
+  void write_grid_vec3(const std::string& name, const GridBlock& block, std::span<const double> x,
+                       std::span<const double> y, std::span<const double> z);
+
   // Point scalars: dataset {N}; data has block.local entries.
-  void write_points(const std::string& name, const PointBlock& block,
-                    std::span<const double> data);
+  void write_points(const std::string& name, const PointBlock& block, std::span<const double> data);
   void write_points(const std::string& name, const PointBlock& block,
                     std::span<const std::int64_t> data);
   // Point 3-vectors, interleaved: dataset {N, 3}; data has 3 * block.local entries.
@@ -86,6 +90,11 @@ class H5SnapshotWriter {
   void write_points_vec3(const std::string& name, const PointBlock& block,
                          std::span<const double> x, std::span<const double> y,
                          std::span<const double> z);
+
+  // Global row indices 0..N-1 as int64 dataset {N}: the Polyvertex connectivity that the Xdmf3
+  // reader of ParaView needs (XdmfPointSet::connectivity_dataset). Written in fixed-size chunks
+  // from a stack buffer with independent I/O (no allocation).
+  void write_point_indices(const std::string& name, const PointBlock& block);
 
   // A small array every rank holds in full (e.g. grid node coordinates for a rectilinear
   // XDMF grid): dataset {values.size()}, written by rank 0 only. Collective.
@@ -109,8 +118,9 @@ class H5SnapshotWriter {
   // HDF5 handles (hid_t is int64_t in HDF5 >= 1.10); kept as int64 so this header does not
   // pull in hdf5.h for every user.
   std::int64_t file_ = -1;
-  std::int64_t dxpl_ = -1;  // collective transfer property list
-  std::int64_t lcpl_ = -1;  // link creation: create intermediate groups
+  std::int64_t dxpl_ = -1;        // collective transfer property list
+  std::int64_t dxpl_indep_ = -1;  // independent transfer (ranks write different call counts)
+  std::int64_t lcpl_ = -1;        // link creation: create intermediate groups
 };
 
 }  // namespace fsi

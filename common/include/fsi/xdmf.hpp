@@ -7,13 +7,19 @@
 // - Structured fluid grids: 3DCoRectMesh (uniform spacing, origin + spacing inline) or
 //   3DRectMesh (node coordinate arrays in the .h5, see H5SnapshotWriter::write_replicated).
 //   Both carry cell-centred attributes (Center="Cell") of dims {nz, ny, nx}, as written by
-//   H5SnapshotWriter::write_grid. Staggered (MAC) velocity components live on faces; the caller
-//   interpolates them to cell centres (u_c = (u_{i-1/2} + u_{i+1/2})/2, etc.) and writes them as
-//   scalar datasets "u", "v", "w" next to "p". A grid attribute of kind Vector3FromScalars
-//   joins three such scalar datasets into one ParaView vector ("velocity") through an XDMF
-//   JOIN function, so no interleaved copy is stored.
+//   H5SnapshotWriter::write_grid, or cell vectors {nz, ny, nx, 3} (write_grid_vec3).
+//   Staggered (MAC) velocity components live on faces; the caller interpolates them to cell
+//   centres (u_c = (u_{i-1/2} + u_{i+1/2})/2, etc.) and writes them either as scalar datasets
+//   "u", "v", "w" next to "p", or as one vector "velocity" with write_grid_vec3 (ParaView then
+//   shows glyphs/streamlines directly). XDMF JOIN functions are not used: ParaView's Xdmf3
+//   reader ignores them.
 // - Point sets (markers, peridynamic particles): Polyvertex topology, XYZ geometry from an
-//   {N, 3} dataset, Node-centred attributes: {N} scalars or {N, 3} vectors.
+//   {N, 3} dataset, Node-centred attributes: {N} scalars or {N, 3} vectors. Give the point set
+//   a connectivity dataset (H5SnapshotWriter::write_point_indices): without it ParaView's
+//   legacy "XDMF Reader" shows the points but "Xdmf3 Reader" makes no vertex cells.
+//
+// Checked with ParaView 5.11 (Debian python3-paraview, XDMFReader and Xdmf3ReaderS) by
+// tests/unit/io/check_paraview.py when it is installed.
 //
 // These functions do no MPI: call them on one rank (rank 0) after the .h5 file is closed.
 // Files are written atomically (write_file_atomic).
@@ -28,21 +34,18 @@ namespace fsi {
 
 struct XdmfAttribute {
   enum class Kind {
-    Scalar,             // dataset {cells} / {N}
-    Vector,             // dataset {N, 3} (points only)
-    Vector3FromScalars  // three scalar datasets joined (grids): datasets[0..2]
+    Scalar,  // dataset {nz, ny, nx} (grids) / {N} (points)
+    Vector   // dataset {nz, ny, nx, 3} / {N, 3}
   };
   enum class Number { Float64, Int64 };
-  std::string name;                   // name shown in ParaView
-  std::vector<std::string> datasets;  // HDF5 dataset path(s) inside the snapshot file
+  std::string name;     // name shown in ParaView
+  std::string dataset;  // HDF5 dataset path inside the snapshot file
   Kind kind = Kind::Scalar;
   Number number = Number::Float64;
 
   static XdmfAttribute scalar(std::string name, std::string dataset);
   static XdmfAttribute int_scalar(std::string name, std::string dataset);
   static XdmfAttribute vector(std::string name, std::string dataset);
-  static XdmfAttribute vector_from_scalars(std::string name, std::string dx, std::string dy,
-                                           std::string dz);
 };
 
 // Uniform grid of cells[0] x cells[1] x cells[2] cells (x, y, z), lower corner `origin` (m),
@@ -67,7 +70,8 @@ struct XdmfRectGrid {
 struct XdmfPointSet {
   std::string name;
   std::uint64_t count = 0;
-  std::string positions_dataset;  // e.g. "particles/x"
+  std::string positions_dataset;     // e.g. "particles/x"
+  std::string connectivity_dataset;  // e.g. "particles/index"; empty: none (see above)
   std::vector<XdmfAttribute> attributes;
 };
 

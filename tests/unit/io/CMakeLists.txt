@@ -3,7 +3,7 @@ set(io_mpi_env
   OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
 
-add_executable(io_unit_tests main_mpi.cpp test_h5_writer.cpp test_xdmf.cpp)
+add_executable(io_unit_tests main_mpi.cpp test_h5_writer.cpp test_h5_alloc.cpp test_xdmf.cpp)
 target_link_libraries(io_unit_tests PRIVATE fsi_common GTest::gtest)
 
 # Same tests on 1 and 2 ranks: offsets, empty ranks and collective paths differ.
@@ -37,3 +37,16 @@ add_test(NAME io_tools_check
     ${PROJECT_SOURCE_DIR}/tools ${io_sample_dir} ${CMAKE_CURRENT_BINARY_DIR}/tools_out)
 set_tests_properties(io_tools_check PROPERTIES LABELS "unit" TIMEOUT 120
   FIXTURES_REQUIRED io_sample)
+
+# What ParaView itself reads from the series (Debian python3-paraview). Registered only where
+# ParaView's Python module is installed; ./fsi setup does not install it (it is large).
+execute_process(COMMAND /usr/bin/python3 -c "import paraview.simple"
+  RESULT_VARIABLE io_no_paraview OUTPUT_QUIET ERROR_QUIET)
+if(io_no_paraview EQUAL 0)
+  add_test(NAME io_paraview_check
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.py ${io_sample_dir})
+  set_tests_properties(io_paraview_check PROPERTIES LABELS "unit" TIMEOUT 120
+    FIXTURES_REQUIRED io_sample)
+else()
+  message(STATUS "python3-paraview not found: test io_paraview_check not registered")
+endif()

@@ -108,14 +108,21 @@ def check_uniform_grid(grid, time, xmf_dir, h5_cache, where):
         Z, Y, X = np.meshgrid(z, y, x, indexing="ij")
         check_close(f"{where}/p", values.get("p"), X + 2 * Y + 3 * Z + time)
         vel = values.get("velocity")
-        if vel is not None:
+        if vel is None or vel.shape != cells + (3,):
+            fail(f"{where}: no cell vector 'velocity' of shape {cells + (3,)}")
+        else:
             check_close(f"{where}/velocity", vel, np.stack([X, Y, Z], axis=-1))
+        check_close(f"{where}/u", values.get("u"), X)
     elif kind == "Polyvertex":
         n = int(topo.get("NumberOfElements"))
         pos = data_of(geo.find("DataItem"), xmf_dir, h5_cache)
         if geo.get("GeometryType") != "XYZ" or pos is None or pos.shape != (n, 3):
             fail(f"{where}: bad point geometry")
             return
+        conn = topo.find("DataItem")
+        conn = data_of(conn, xmf_dir, h5_cache) if conn is not None else None
+        if conn is None or not np.array_equal(conn, np.arange(n)):
+            fail(f"{where}: Polyvertex connectivity must be 0..N-1 (Xdmf3 reader needs it)")
         s = 0.3 * np.arange(n) + time
         check_close(f"{where}/positions", pos, np.stack([np.cos(s), np.sin(s), 0.1 * s], axis=-1))
         check_close(f"{where}/r", values.get("r"), np.linalg.norm(pos, axis=1))

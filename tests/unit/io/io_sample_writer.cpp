@@ -1,7 +1,7 @@
 // Writes a small parallel output series (fluid grid + solid points, two snapshots) with XDMF,
 // for the Python checks of tests/unit/io (io_xdmf_check, io_h5_summary). Fields are analytic so
 // the checker can verify values against the geometry it reads from the .xmf:
-//   grid cells:  p = x + 2 y + 3 z + t, u = x, v = y, w = z at cell centres;
+//   grid cells:  p = x + 2 y + 3 z + t, velocity = (u, v, w) = (x, y, z) at cell centres;
 //   points:      positions on a helix, r = |x|, id = 7 + global index.
 // Usage: io_sample_writer OUTDIR   (under mpirun; OUTDIR must exist).
 #include <mpi.h>
@@ -31,7 +31,8 @@ void write_step(const fs::path& dir, int step, double time, fsi::XdmfSeries* flu
   b.ghost = {1, 1, 1};
   const std::uint64_t ny = b.global[1];
   b.local[1] = ny / size + (static_cast<std::uint64_t>(rank) < ny % size ? 1 : 0);
-  for (int q = 0; q < rank; ++q) b.offset[1] += ny / size + (static_cast<std::uint64_t>(q) < ny % size ? 1 : 0);
+  for (int q = 0; q < rank; ++q)
+    b.offset[1] += ny / size + (static_cast<std::uint64_t>(q) < ny % size ? 1 : 0);
   const std::array<double, 3> origin{-0.5, 0.0, 1.0}, spacing{0.25, 0.2, 0.5};
   const std::uint64_t mx = b.local[0] + 2, my = b.local[1] + 2, mz = b.local[2] + 2;
   std::vector<double> p(mx * my * mz, NAN), u(p.size(), NAN), v(p.size(), NAN), w(p.size(), NAN);
@@ -58,6 +59,7 @@ void write_step(const fs::path& dir, int step, double time, fsi::XdmfSeries* flu
     out.write_grid("u", b, u);
     out.write_grid("v", b, v);
     out.write_grid("w", b, w);
+    out.write_grid_vec3("velocity", b, u, v, w);
     out.close();
   }
   // Solid: 5 + 3 rank points on a helix.
@@ -86,14 +88,22 @@ void write_step(const fs::path& dir, int step, double time, fsi::XdmfSeries* flu
     out.write_points_vec3("particles/v", pb, vel);
     out.write_points("particles/r", pb, r);
     out.write_points("particles/id", pb, id);
+    out.write_point_indices("particles/index", pb);
     out.close();
   }
   if (rank != 0) return;
-  fsi::XdmfCoRectGrid grid{"fluid", b.global, origin, spacing,
-                           {fsi::XdmfAttribute::scalar("p", "p"),
-                            fsi::XdmfAttribute::vector_from_scalars("velocity", "u", "v", "w")}};
+  fsi::XdmfCoRectGrid grid{
+      "fluid",
+      b.global,
+      origin,
+      spacing,
+      {fsi::XdmfAttribute::scalar("p", "p"), fsi::XdmfAttribute::vector("velocity", "velocity"),
+       fsi::XdmfAttribute::scalar("u", "u")}};
   fluid_series->add({time, fluid_file, {grid}});
-  fsi::XdmfPointSet pts{"solid", pb.global, "particles/x",
+  fsi::XdmfPointSet pts{"solid",
+                        pb.global,
+                        "particles/x",
+                        "particles/index",
                         {fsi::XdmfAttribute::vector("velocity", "particles/v"),
                          fsi::XdmfAttribute::scalar("r", "particles/r"),
                          fsi::XdmfAttribute::int_scalar("id", "particles/id")}};

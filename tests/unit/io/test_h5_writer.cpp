@@ -85,8 +85,8 @@ GridBlock split_block(std::array<std::uint64_t, 3> global, int dir,
   return b;
 }
 
-void expect_grid(const fs::path& file, const std::string& name,
-                 std::array<std::uint64_t, 3> global, double shift) {
+void expect_grid(const fs::path& file, const std::string& name, std::array<std::uint64_t, 3> global,
+                 double shift) {
   const auto got = read_dataset<double>(file, name);
   ASSERT_EQ(got.dims.size(), 3u);
   EXPECT_EQ(got.dims[0], global[2]);  // stored z, y, x
@@ -96,8 +96,8 @@ void expect_grid(const fs::path& file, const std::string& name,
   for (std::uint64_t k = 0; k < global[2]; ++k)
     for (std::uint64_t j = 0; j < global[1]; ++j)
       for (std::uint64_t i = 0; i < global[0]; ++i, ++n)
-        ASSERT_EQ(got.values[n], grid_value(i, j, k, shift)) << name << " at " << i << "," << j
-                                                              << "," << k;
+        ASSERT_EQ(got.values[n], grid_value(i, j, k, shift))
+            << name << " at " << i << "," << j << "," << k;
 }
 
 }  // namespace
@@ -118,8 +118,8 @@ TEST(H5Writer, PointBlockOffsetsAreExclusivePrefixSums) {
 TEST(H5Writer, GridHyperslabsWithGhostLayersRoundTrip) {
   const fs::path file = test_dir() / "grid.h5";
   const std::array<std::uint64_t, 3> gx{5, 4, 3}, gz{4, 3, 5}, gthin{2, 2, 1};
-  const GridBlock bx = split_block(gx, 0, {1, 2, 0});  // split in x, uneven ghosts
-  const GridBlock bz = split_block(gz, 2, {1, 1, 1});  // split in z
+  const GridBlock bx = split_block(gx, 0, {1, 2, 0});        // split in x, uneven ghosts
+  const GridBlock bz = split_block(gz, 2, {1, 1, 1});        // split in z
   const GridBlock bthin = split_block(gthin, 2, {0, 0, 0});  // rank 1 owns nothing at np=2
   const auto ax = fill_block(bx, 0.5), az = fill_block(bz, -7.25), athin = fill_block(bthin, 3);
   {
@@ -252,4 +252,48 @@ TEST(H5Writer, DuplicateDatasetIsAUserError) {
   EXPECT_THROW(w.write_points("a", b, a), fsi::UserError);
   H5Eset_auto2(H5E_DEFAULT, reinterpret_cast<H5E_auto2_t>(H5Eprint2), stderr);
   w.close();
+}
+
+TEST(H5Writer, EmptyPointSetWritesZeroLengthDatasets) {
+  const fs::path file = test_dir() / "empty.h5";
+  const PointBlock b = fsi::make_point_block(MPI_COMM_WORLD, 0);
+  ASSERT_EQ(b.global, 0u);
+  {
+    H5SnapshotWriter w(MPI_COMM_WORLD, file);
+    w.write_points("markers/area", b, std::span<const double>{});
+    w.write_points_vec3("markers/x", b, std::span<const double>{});
+    w.close();
+  }
+  EXPECT_EQ(read_dataset<double>(file, "markers/area").dims, std::vector<hsize_t>{0});
+  EXPECT_EQ(read_dataset<double>(file, "markers/x").dims, (std::vector<hsize_t>{0, 3}));
+}
+
+TEST(H5Writer, GridVectorsAndPointIndicesRoundTrip) {
+  const fs::path file = test_dir() / "vec.h5";
+  const std::array<std::uint64_t, 3> gdims{3, 4, 5};
+  const GridBlock b = split_block(gdims, 1, {2, 1, 1});  // split in y
+  const auto ax = fill_block(b, 0.0), ay = fill_block(b, 1000.0), az = fill_block(b, -1000.0);
+  // More points than one index chunk (2048) on rank 1: different numbers of independent writes.
+  const int r = world_rank();
+  const PointBlock pb = fsi::make_point_block(MPI_COMM_WORLD, r == 0 ? 10 : 5000 + r);
+  {
+    H5SnapshotWriter w(MPI_COMM_WORLD, file);
+    w.write_grid_vec3("velocity", b, ax, ay, az);
+    w.write_point_indices("particles/index", pb);
+    w.close();
+  }
+  const auto v = read_dataset<double>(file, "velocity");
+  ASSERT_EQ(v.dims, (std::vector<hsize_t>{5, 4, 3, 3}));
+  std::size_t n = 0;
+  for (std::uint64_t k = 0; k < gdims[2]; ++k)
+    for (std::uint64_t j = 0; j < gdims[1]; ++j)
+      for (std::uint64_t i = 0; i < gdims[0]; ++i, n += 3) {
+        ASSERT_EQ(v.values[n], grid_value(i, j, k, 0.0));
+        ASSERT_EQ(v.values[n + 1], grid_value(i, j, k, 1000.0));
+        ASSERT_EQ(v.values[n + 2], grid_value(i, j, k, -1000.0));
+      }
+  const auto idx = read_dataset<std::int64_t>(file, "particles/index");
+  ASSERT_EQ(idx.dims, std::vector<hsize_t>{pb.global});
+  for (std::uint64_t g = 0; g < pb.global; ++g)
+    ASSERT_EQ(idx.values[g], static_cast<std::int64_t>(g));
 }

@@ -41,8 +41,7 @@ fsi::XdmfSnapshot fluid_snapshot(const fs::path& dir, double time) {
   g.cells = {8, 4, 2};
   g.origin = {0.0, -1.0, 0.5};
   g.spacing = {0.25, 0.5, 1.0};
-  g.attributes = {XdmfAttribute::scalar("p", "p"),
-                  XdmfAttribute::vector_from_scalars("velocity", "u", "v", "w")};
+  g.attributes = {XdmfAttribute::scalar("p", "p"), XdmfAttribute::vector("velocity", "velocity")};
   return {time, dir / "fluid_000001.h5", {g}};
 }
 
@@ -54,12 +53,18 @@ TEST(Xdmf, CoRectGridListsNodesAndCellsInZYXOrder) {
   const std::string xml = fsi::xdmf_snapshot_grid(snap, dir, 0);
   // 8 x 4 x 2 cells -> 3 x 5 x 9 nodes listed z y x; attributes are per cell: 2 4 8.
   EXPECT_NE(xml.find(R"(TopologyType="3DCoRectMesh" Dimensions="3 5 9")"), std::string::npos);
-  EXPECT_NE(xml.find(">0.5 -1 0</DataItem>"), std::string::npos) << xml;   // origin z y x
+  EXPECT_NE(xml.find(">0.5 -1 0</DataItem>"), std::string::npos) << xml;    // origin z y x
   EXPECT_NE(xml.find(">1 0.5 0.25</DataItem>"), std::string::npos) << xml;  // spacing z y x
-  EXPECT_NE(xml.find(R"(Dimensions="2 4 8" NumberType="Float" Precision="8" Format="HDF">fluid_000001.h5:/p<)"),
-            std::string::npos)
+  EXPECT_NE(
+      xml.find(
+          R"(Dimensions="2 4 8" NumberType="Float" Precision="8" Format="HDF">fluid_000001.h5:/p<)"),
+      std::string::npos)
       << xml;
-  EXPECT_NE(xml.find(R"x(Function="JOIN($0, $1, $2)" Dimensions="2 4 8 3")x"), std::string::npos);
+  EXPECT_NE(
+      xml.find(
+          R"(Dimensions="2 4 8 3" NumberType="Float" Precision="8" Format="HDF">fluid_000001.h5:/velocity<)"),
+      std::string::npos)
+      << xml;
   EXPECT_NE(xml.find(R"(Center="Cell")"), std::string::npos);
   EXPECT_NE(xml.find(R"(<Time Value="0.5"/>)"), std::string::npos);
 }
@@ -70,6 +75,7 @@ TEST(Xdmf, PointSetIsPolyvertexWithNodeAttributes) {
   pts.name = "solid";
   pts.count = 17;
   pts.positions_dataset = "particles/x";
+  pts.connectivity_dataset = "particles/index";
   pts.attributes = {XdmfAttribute::scalar("damage", "particles/damage"),
                     XdmfAttribute::int_scalar("id", "particles/id"),
                     XdmfAttribute::vector("velocity", "particles/v")};
@@ -78,11 +84,15 @@ TEST(Xdmf, PointSetIsPolyvertexWithNodeAttributes) {
   EXPECT_NE(xml.find(R"(TopologyType="Polyvertex" NumberOfElements="17" NodesPerElement="1")"),
             std::string::npos);
   // h5 reference relative to the .xmf folder.
-  EXPECT_NE(xml.find(R"(Dimensions="17 3" NumberType="Float" Precision="8" Format="HDF">sub/solid_000002.h5:/particles/x<)"),
-            std::string::npos)
+  EXPECT_NE(
+      xml.find(
+          R"(Dimensions="17 3" NumberType="Float" Precision="8" Format="HDF">sub/solid_000002.h5:/particles/x<)"),
+      std::string::npos)
       << xml;
   EXPECT_NE(xml.find(R"(Dimensions="17" NumberType="Int" Precision="8")"), std::string::npos);
   EXPECT_NE(xml.find(R"(AttributeType="Vector" Center="Node")"), std::string::npos);
+  EXPECT_NE(xml.find(R"(NodesPerElement="1">)"), std::string::npos);  // with connectivity
+  EXPECT_NE(xml.find("sub/solid_000002.h5:/particles/index<"), std::string::npos);
 }
 
 TEST(Xdmf, SeriesRewritesCollectionAndWritesPerSnapshotFiles) {
@@ -114,13 +124,14 @@ TEST(Xdmf, SeveralGridsPerSnapshotFormASpatialCollection) {
   const std::string xml = fsi::xdmf_snapshot_grid(snap, dir, 0);
   EXPECT_NE(xml.find(R"(CollectionType="Spatial")"), std::string::npos);
   EXPECT_EQ(xml.find("<Time"), xml.rfind("<Time"));  // one time for the whole collection
+  EXPECT_NE(xml.find(R"(NodesPerElement="1"/>)"), std::string::npos);  // no connectivity
 }
 
 TEST(Xdmf, InvalidAttributesAreRejected) {
   const fs::path dir = rank_dir();
   auto snap = fluid_snapshot(dir, 0.0);
-  std::get<fsi::XdmfCoRectGrid>(snap.grids[0]).attributes.push_back(
-      XdmfAttribute::vector("bad", "uvw"));
+  std::get<fsi::XdmfCoRectGrid>(snap.grids[0])
+      .attributes.push_back(XdmfAttribute::scalar("bad", ""));
   EXPECT_THROW(fsi::xdmf_snapshot_grid(snap, dir, 0), std::invalid_argument);
   EXPECT_THROW(fsi::xdmf_snapshot_grid(fsi::XdmfSnapshot{}, dir, 0), std::invalid_argument);
 }
