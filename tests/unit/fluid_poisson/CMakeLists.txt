@@ -23,3 +23,10 @@ foreach(np 1 4)
   set_tests_properties(fluid_poisson_unit_np${np} PROPERTIES LABELS "unit" TIMEOUT 120
     ENVIRONMENT "${fluid_poisson_env}")
 endforeach()
+
+# Benchmark driver of bench/fluid_poisson (run by `./fsi bench fluid_poisson`); defined here
+# because bench/ has no CMakeLists.txt of its own yet.
+if(NOT TARGET fluid_poisson_bench)
+  add_executable(fluid_poisson_bench ${PROJECT_SOURCE_DIR}/bench/fluid_poisson/bench_poisson.cpp)
+  target_link_libraries(fluid_poisson_bench PRIVATE fluid_poisson_under_test)
+endif()

@@ -1,0 +1,70 @@
+// Time per FFT Poisson solve on a channel grid (walls in y): prints
+//   fluid_poisson_ms_per_solve<suffix>: <median> ms   and   fluid_poisson_ns_per_cell<suffix>.
+// Usage: fluid_poisson_bench [nx ny nz] [solves] [suffix] [bc]   bc = channel | inout
+// (channel: x, z periodic; inout: x Neumann-Dirichlet as with inflow/outflow, z periodic).
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "fluid/decomposition.hpp"
+#include "fluid/poisson.hpp"
+
+using namespace fsi::fluid;
+
+namespace {
+
+void run(int argc, char** argv) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  Int3 cells{128, 64, 64};
+  if (argc >= 4) cells = {std::atoi(argv[1]), std::atoi(argv[2]), std::atoi(argv[3])};
+  const int solves = argc >= 5 ? std::atoi(argv[4]) : 20;
+  const std::string suffix = argc >= 6 ? argv[5] : "";
+  const std::string kind = argc >= 7 ? argv[6] : "channel";
+  const AxisBc periodic{Bc::Periodic, Bc::Periodic, Location::Cell};
+  const AxisBc walls{Bc::Neumann, Bc::Neumann, Location::Cell};
+  const AxisBc inout{Bc::Neumann, Bc::Dirichlet, Location::Cell};
+  const std::array<AxisBc, 3> bc{kind == "inout" ? inout : periodic, walls, periodic};
+  Decomposition::Options o;
+  o.cells = cells;
+  o.periodic = {kind != "inout", false, true};
+  Decomposition dec(MPI_COMM_WORLD, o);
+  const double t_plan0 = MPI_Wtime();
+  PoissonSolver solver(dec, bc, 1.0 / cells[1], FFTW_MEASURE);
+  const double t_plan = MPI_Wtime() - t_plan0;
+  std::vector<double> f(dec.home().size());
+  std::vector<double> work(f.size());
+  for (std::size_t q = 0; q < f.size(); ++q) f[q] = double((q * 7919) % 1000) / 1000.0 - 0.5;
+  std::vector<double> times;
+  for (int s = 0; s < solves + 3; ++s) {
+    std::copy(f.begin(), f.end(), work.begin());
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    solver.solve(work, 0.0, 1.0);
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (s >= 3) times.push_back(MPI_Wtime() - t0);  // the first solves warm caches and MPI
+  }
+  std::sort(times.begin(), times.end());
+  const double median = times[times.size() / 2];
+  const double cells_total = double(cells[0]) * cells[1] * cells[2];
+  if (rank == 0) {
+    std::printf("# %s %dx%dx%d on %d ranks (%d x %d), %d solves, plan %.2f s, min %.3f ms\n",
+                kind.c_str(), cells[0], cells[1], cells[2], dec.size(), dec.dims()[0],
+                dec.dims()[1], solves, t_plan, times.front() * 1e3);
+    std::printf("fluid_poisson_ms_per_solve%s: %.3f ms\n", suffix.c_str(), median * 1e3);
+    std::printf("fluid_poisson_ns_per_cell%s: %.2f ns\n", suffix.c_str(), median * 1e9 / cells_total);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  run(argc, argv);  // solver and decomposition free their MPI objects before MPI_Finalize
+  MPI_Finalize();
+  return 0;
+}
