@@ -1,5 +1,6 @@
 // Time per FFT Poisson solve on a channel grid (walls in y): prints
-//   fluid_poisson_ms_per_solve<suffix>: <median> ms   and   fluid_poisson_ns_per_cell<suffix>.
+//   fluid_poisson_ms_per_solve<suffix>: <median> ms, fluid_poisson_ns_per_cell<suffix> (median)
+//   and fluid_poisson_min_ms_per_solve<suffix> (fastest solve).
 // Usage: fluid_poisson_bench [nx ny nz] [solves] [suffix] [bc]   bc = channel | inout
 // (channel: x, z periodic; inout: x Neumann-Dirichlet as with inflow/outflow, z periodic).
 #include <mpi.h>
@@ -57,6 +58,8 @@ void run(int argc, char** argv) {
                 dec.dims()[1], solves, t_plan, times.front() * 1e3);
     std::printf("fluid_poisson_ms_per_solve%s: %.3f ms\n", suffix.c_str(), median * 1e3);
     std::printf("fluid_poisson_ns_per_cell%s: %.2f ns\n", suffix.c_str(), median * 1e9 / cells_total);
+    // The fastest solve: the least disturbed by other processes on a shared machine.
+    std::printf("fluid_poisson_min_ms_per_solve%s: %.3f ms\n", suffix.c_str(), times.front() * 1e3);
   }
 }
 

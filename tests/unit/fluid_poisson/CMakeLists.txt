@@ -1,5 +1,5 @@
 # Unit tests of the fluid pencil decomposition, halos, transposes and FFT Poisson/Helmholtz
-# solver, on 1 rank and on a 2 x 2 decomposition.
+# solver, on 1 rank, 2 ranks (2 x 1) and a 2 x 2 decomposition.
 set(fluid_poisson_env
   OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
@@ -14,10 +14,11 @@ target_include_directories(fluid_poisson_under_test PUBLIC
   ${PROJECT_SOURCE_DIR}/fluid/include ${PROJECT_SOURCE_DIR}/common/include)
 target_link_libraries(fluid_poisson_under_test PUBLIC MPI::MPI_CXX PkgConfig::FFTW)
 
-add_executable(fluid_poisson_unit_tests main_mpi.cpp test_layout.cpp test_poisson.cpp)
+add_executable(fluid_poisson_unit_tests main_mpi.cpp test_layout.cpp test_poisson.cpp
+  test_allocation.cpp)
 target_link_libraries(fluid_poisson_unit_tests PRIVATE fluid_poisson_under_test GTest::gtest)
 
-foreach(np 1 4)
+foreach(np 1 2 4)
   add_test(NAME fluid_poisson_unit_np${np}
     COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:fluid_poisson_unit_tests>)
   set_tests_properties(fluid_poisson_unit_np${np} PROPERTIES LABELS "unit" TIMEOUT 120
