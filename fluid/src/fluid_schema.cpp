@@ -1,0 +1,74 @@
+#include "fluid/fluid_schema.hpp"
+
+namespace fsi::fluid {
+
+using fsi::config::Type;
+
+const fsi::config::Schema& fluid_schema() {
+  static const std::vector<std::string> bc_kinds = {"periodic", "wall", "free-slip", "inflow",
+                                                    "outflow"};
+  static const fsi::config::Schema schema = {
+      {"fluid",
+       "Incompressible Navier–Stokes on a uniform staggered grid (shared/DESIGN.md §4).",
+       {
+           {"grid", Type::IntList, "", "", "Cells [nx, ny, nz].", 1.0},
+           {"length", Type::RealList, "", "m", "Domain size [Lx, Ly, Lz]; Lx/nx = Ly/ny = Lz/nz.", 0.0,
+            {}, {}, true},
+           {"nu", Type::Real, "", "m^2/s", "Kinematic viscosity.", 0.0, {}, {}, true},
+           {"rho", Type::Real, "1000.0", "kg/m^3", "Density.", 0.0, {}, {}, true},
+           {"dt", Type::Real, "0.0", "s", "Fixed time step; 0 = adaptive (cfl × stability limit).", 0.0},
+           {"cfl", Type::Real, "0.9", "", "Safety factor on the convective/viscous limit (adaptive dt).",
+            0.0, 1.0, {}, true},
+           {"max_dt", Type::Real, "0.0", "s", "Upper bound of the adaptive step (0 = none).", 0.0},
+           {"allow_unstable_dt", Type::Bool, "false", "",
+            "Accept a fixed dt above the stability limit (for stability sweeps)."},
+           {"end_time", Type::Real, "0.0", "s", "Simulated end time; 0 = run.end_time.", 0.0},
+           {"steps", Type::Int, "0", "", "Number of steps; > 0 overrides end_time.", 0.0},
+           {"diffusion", Type::String, "\"explicit\"", "",
+            "Viscous term: explicit, or implicit (Crank–Nicolson per RK3 substep).", {}, {},
+            {"explicit", "implicit"}},
+           {"init", Type::String, "\"rest\"", "", "Initial condition.", {}, {},
+            {"rest", "taylor-green", "poiseuille"}},
+           {"init_velocity", Type::Real, "1.0", "m/s", "Taylor–Green amplitude U0."},
+           {"forcing", Type::String, "\"none\"", "",
+            "Drive of a periodic channel along x: constant flow rate (bulk_velocity) or constant "
+            "pressure gradient.", {}, {}, {"none", "flow-rate", "pressure-gradient"}},
+           {"bulk_velocity", Type::Real, "0.0", "m/s",
+            "Bulk velocity: flow-rate target and inflow bulk velocity."},
+           {"pressure_gradient", Type::Real, "0.0", "Pa/m",
+            "Imposed driving gradient −dp/dx (forcing = pressure-gradient)."},
+           {"decomposition", Type::IntList, "[0, 0]", "", "Pencil ranks [P1, P2]; 0 = automatic.", 0.0},
+           {"divergence_limit", Type::Real, "1e-8", "",
+            "Blow-up guard: stop when max|∇·u|Δ/U exceeds this (U = velocity scale).", 0.0, {}, {}, true},
+           {"velocity_scale", Type::Real, "0.0", "m/s",
+            "U of the divergence guard and diagnostics; 0 = bulk_velocity, else init_velocity.", 0.0},
+           {"history_every", Type::Int, "1", "", "Write a history.csv row every N steps.", 1.0},
+           {"fftw", Type::String, "\"measure\"", "", "FFTW planning effort.", {}, {},
+            {"estimate", "measure", "patient"}},
+       }},
+      {"fluid.bc",
+       "Boundary condition per face. Inflow only on low faces, outflow only on high faces.",
+       {
+           {"x_lo", Type::String, "\"periodic\"", "", "Face x = 0.", {}, {}, bc_kinds},
+           {"x_hi", Type::String, "\"periodic\"", "", "Face x = Lx.", {}, {}, bc_kinds},
+           {"y_lo", Type::String, "\"periodic\"", "", "Face y = 0.", {}, {}, bc_kinds},
+           {"y_hi", Type::String, "\"periodic\"", "", "Face y = Ly.", {}, {}, bc_kinds},
+           {"z_lo", Type::String, "\"periodic\"", "", "Face z = 0.", {}, {}, bc_kinds},
+           {"z_hi", Type::String, "\"periodic\"", "", "Face z = Lz.", {}, {}, bc_kinds},
+           {"x_lo_velocity", Type::RealList, "[0.0, 0.0, 0.0]", "m/s", "Wall velocity (tangential) of x_lo."},
+           {"x_hi_velocity", Type::RealList, "[0.0, 0.0, 0.0]", "m/s", "Wall velocity (tangential) of x_hi."},
+           {"y_lo_velocity", Type::RealList, "[0.0, 0.0, 0.0]", "m/s", "Wall velocity (tangential) of y_lo."},
+           {"y_hi_velocity", Type::RealList, "[0.0, 0.0, 0.0]", "m/s", "Wall velocity (tangential) of y_hi (lid)."},
+           {"z_lo_velocity", Type::RealList, "[0.0, 0.0, 0.0]", "m/s", "Wall velocity (tangential) of z_lo."},
+           {"z_hi_velocity", Type::RealList, "[0.0, 0.0, 0.0]", "m/s", "Wall velocity (tangential) of z_hi."},
+           {"inflow_profile", Type::String, "\"poiseuille\"", "",
+            "Inflow profile: parabolic across wall-bounded directions, or uniform; bulk = "
+            "fluid.bulk_velocity.", {}, {}, {"poiseuille", "uniform"}},
+           {"outflow", Type::String, "\"zero-gradient\"", "", "Outflow velocity condition (p = 0 on the face).",
+            {}, {}, {"zero-gradient", "convective"}},
+       }},
+  };
+  return schema;
+}
+
+}  // namespace fsi::fluid
