@@ -49,8 +49,9 @@ class CouplingScheme {
 
   // One coupling window [t0, t1]; max_dt_first/second = largest substep of each participant
   // (0 = one step per window). Throws fsi::BlowUpError on NaN/Inf or runaway interface values,
-  // ConvergenceError when an implicit window does not converge (unless continue_unconverged),
-  // fsi::UserError when a participant changes its point set within a window.
+  // ConvergenceError when an implicit window does not converge (unless continue_unconverged).
+  // A point set that changes (between windows, or between iterations) restarts the
+  // acceleration: the new data are taken as they are (substitution) and iterated from there.
   WindowStats run_window(std::int64_t window, double t0, double t1, double max_dt_first,
                          double max_dt_second);
 
@@ -80,21 +81,29 @@ class CouplingScheme {
   virtual std::string save_extra() const { return {}; }
   virtual void load_extra(const std::string&) {}
 
-  // One call of a participant; adds its time and substeps to `stats`, checks the result for
-  // blow-up (and the layout against `expected` when given).
+  enum class Sender { First, Second };
+  // Blow-up reference of one field: the largest |value| seen until the end of the first window
+  // in which it is nonzero (open until then). Plain words so that save() is bitwise stable.
+  struct BlowupReference {
+    double magnitude = 0.0;
+    std::uint64_t open = 1;
+  };
+
+  // One call of a participant: finish adds its time and substeps to `stats` and checks the
+  // data it sent for blow-up.
   void start(Participant& p, const WindowRequest& request, const InterfaceData& in);
   void finish(Participant& p, InterfaceData& out, ParticipantWindowStats& stats,
-              const WindowRequest& request, const InterfaceData* expected_layout);
-  void check_blowup(const InterfaceData& data, const std::string& sender,
-                    const WindowRequest& request);
+              const WindowRequest& request, Sender sender);
+  void check_blowup(const InterfaceData& data, const std::string& sender_name,
+                    const WindowRequest& request, Sender sender);
 
   SchemeSettings settings_;
   Participant& first_;
   Participant& second_;
   InterfaceData last_first_;   // data sent by first at the end of the last accepted window
   InterfaceData last_second_;  // data sent by second
-  std::vector<double> blowup_reference_first_;   // per field: first nonzero max |value|
-  std::vector<double> blowup_reference_second_;
+  std::vector<BlowupReference> blowup_reference_first_;  // per field of first's data
+  std::vector<BlowupReference> blowup_reference_second_;
   bool initialized_ = false;
 };
 

@@ -1,0 +1,237 @@
+// Implicit schemes: the window is repeated until converged.
+// serial-implicit: fixed point on second's data x_s -> first(x_s) -> second(.) = H(x_s).
+// parallel-implicit: fixed point on both, (x_s, x_f) -> (second(x_f), first(x_s)).
+// The accelerated vector is scaled per field by the RMS of the field's first output (so that,
+// e.g., positions and forces weigh alike in Aitken's and IQN-ILS's products); residuals for the
+// convergence criteria are unscaled, per field.
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "scheme_bytes.hpp"
+#include "scheme_kinds.hpp"
+
+namespace fsi::coupling {
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+struct FieldVerdict {
+  ResidualNorms worst{};
+  std::string worst_field;
+  bool satisfied = true;
+};
+
+FieldVerdict judge(const InterfaceData& in, const InterfaceData& out, const ConvergenceCriteria& c) {
+  FieldVerdict v;
+  bool first = true;
+  for (std::size_t f = 0; f < out.fields.size(); ++f) {
+    const ResidualNorms r = residual_norms(in.fields[f].values, out.fields[f].values);
+    v.satisfied = v.satisfied && c.satisfied(r);
+    if (first || r.relative > v.worst.relative ||
+        (r.relative == v.worst.relative && r.absolute > v.worst.absolute)) {
+      v.worst = r;
+      v.worst_field = out.fields[f].name;
+      first = false;
+    }
+  }
+  return v;
+}
+
+class ImplicitScheme final : public CouplingScheme {
+ public:
+  ImplicitScheme(bool serial, const SchemeSettings& s, Participant& first, Participant& second)
+      : CouplingScheme(s, first, second),
+        serial_(serial),
+        acceleration_(make_acceleration(s.acceleration)) {
+    const auto& c = s.convergence;
+    if (!(c.absolute_limit > 0.0) && !(c.relative_limit > 0.0))
+      throw UserError("coupling.convergence: set an absolute or a relative residual limit > 0");
+    if (c.absolute_limit < 0.0 || c.relative_limit < 0.0)
+      throw UserError("coupling.convergence: residual limits must be >= 0");
+    if (c.min_iterations < 1 || c.max_iterations < c.min_iterations)
+      throw UserError("coupling.convergence: need 1 <= min_iterations <= max_iterations (got " +
+                      std::to_string(c.min_iterations) + " and " +
+                      std::to_string(c.max_iterations) + ")");
+  }
+  std::string name() const override { return serial_ ? "serial-implicit" : "parallel-implicit"; }
+  bool implicit() const override { return true; }
+
+ protected:
+  void advance(const WindowRequest& r1, const WindowRequest& r2, WindowStats& stats) override {
+    const ConvergenceCriteria& crit = settings_.convergence;
+    in_second_ = last_second_;  // constant extrapolation of the last accepted values
+    in_first_ = last_first_;
+    for (int k = 0;; ++k) {
+      WindowRequest q1 = r1;
+      WindowRequest q2 = r2;
+      q1.iteration = k;
+      q2.iteration = k;
+      if (serial_) {
+        start(first_, q1, in_second_);
+        finish(first_, out_first_, stats.first, q1, Sender::First);
+        start(second_, q2, out_first_);
+        finish(second_, out_second_, stats.second, q2, Sender::Second);
+      } else {
+        start(first_, q1, in_second_);
+        start(second_, q2, in_first_);
+        finish(first_, out_first_, stats.first, q1, Sender::First);
+        finish(second_, out_second_, stats.second, q2, Sender::Second);
+      }
+      stats.iterations = k + 1;
+      const bool layout_ok =
+          same_layout(in_second_, out_second_) && (serial_ || same_layout(in_first_, out_first_));
+      bool converged = layout_ok && k + 1 >= crit.min_iterations;
+      FieldVerdict vs, vf;
+      if (layout_ok) {
+        vs = judge(in_second_, out_second_, crit);
+        stats.residual_second = vs.worst;
+        converged = converged && vs.satisfied;
+        if (!serial_) {
+          vf = judge(in_first_, out_first_, crit);
+          stats.residual_first = vf.worst;
+          converged = converged && vf.satisfied;
+        }
+      }
+      if (converged) return accept();
+      if (k + 1 >= crit.max_iterations) {
+        if (!settings_.continue_unconverged) fail(q1, vs, vf, layout_ok);
+        stats.converged = false;
+        return accept();
+      }
+      if (!layout_ok) {  // a point set changed: start the iteration afresh from the new data
+        acceleration_ = make_acceleration(settings_.acceleration);
+        scales_.clear();
+        in_second_ = out_second_;
+        if (!serial_) in_first_ = out_first_;
+        continue;
+      }
+      accelerate(k);
+    }
+  }
+
+  std::string save_extra() const override {
+    std::string out;
+    bytes::put_string(out, acceleration_->save());
+    bytes::put_vector(out, scales_);
+    return out;
+  }
+  void load_extra(const std::string& in) override {
+    std::size_t off = 0;
+    acceleration_->load(bytes::get_string(in, off));
+    scales_ = bytes::get_vector<double>(in, off);
+  }
+
+ private:
+  // Accelerated data, in order: second's fields, then (parallel) first's fields.
+  template <class F>
+  void for_each_segment(F&& f) {
+    std::size_t seg = 0;
+    std::size_t offset = 0;
+    for (std::size_t i = 0; i < out_second_.fields.size(); ++i, ++seg) {
+      f(seg, offset, in_second_.fields[i].values, out_second_.fields[i].values);
+      offset += out_second_.fields[i].values.size();
+    }
+    if (serial_) return;
+    for (std::size_t i = 0; i < out_first_.fields.size(); ++i, ++seg) {
+      f(seg, offset, in_first_.fields[i].values, out_first_.fields[i].values);
+      offset += out_first_.fields[i].values.size();
+    }
+  }
+
+  void accelerate(int iteration) {
+    const std::size_t n = value_count(out_second_) + (serial_ ? 0 : value_count(out_first_));
+    const std::size_t nseg = out_second_.fields.size() + (serial_ ? 0 : out_first_.fields.size());
+    if (x_.size() != n) {  // allocation only when the point set changes
+      x_.assign(n, 0.0);
+      h_.assign(n, 0.0);
+      next_.assign(n, 0.0);
+    }
+    if (scales_.size() != nseg) {
+      scales_.assign(nseg, 1.0);
+      for_each_segment([&](std::size_t seg, std::size_t, const std::vector<double>&,
+                           const std::vector<double>& out) {
+        double s2 = 0.0;
+        for (double v : out) s2 += v * v;
+        const double rms = out.empty() ? 0.0 : std::sqrt(s2 / double(out.size()));
+        scales_[seg] = rms > 0.0 && std::isfinite(rms) ? rms : 1.0;
+      });
+    }
+    for_each_segment([&](std::size_t seg, std::size_t off, const std::vector<double>& in,
+                         const std::vector<double>& out) {
+      const double inv = 1.0 / scales_[seg];
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        x_[off + i] = in[i] * inv;
+        h_[off + i] = out[i] * inv;
+      }
+    });
+    acceleration_->compute(iteration, x_, h_, next_);
+    // New inputs: same layout as the outputs; values from next_.
+    in_second_ = out_second_;
+    if (!serial_) in_first_ = out_first_;
+    std::size_t seg = 0;
+    std::size_t off = 0;
+    const auto scatter = [&](InterfaceData& d) {
+      for (auto& f : d.fields) {
+        for (std::size_t i = 0; i < f.values.size(); ++i) f.values[i] = next_[off + i] * scales_[seg];
+        off += f.values.size();
+        ++seg;
+      }
+    };
+    scatter(in_second_);
+    if (!serial_) scatter(in_first_);
+  }
+
+  void accept() {
+    acceleration_->window_done();
+    std::swap(last_first_, out_first_);
+    std::swap(last_second_, out_second_);
+  }
+
+  [[noreturn]] void fail(const WindowRequest& r, const FieldVerdict& vs, const FieldVerdict& vf,
+                         bool layout_ok) const {
+    const auto& c = settings_.convergence;
+    std::string what;
+    const auto describe = [&](const FieldVerdict& v, const std::string& sender) {
+      what += " field '" + v.worst_field + "' sent by '" + sender + "': relative residual " +
+              fmt(v.worst.relative) + " (limit " +
+              (c.relative_limit > 0.0 ? fmt(c.relative_limit) : std::string("unused")) +
+              "), absolute " + fmt(v.worst.absolute) + " (limit " +
+              (c.absolute_limit > 0.0 ? fmt(c.absolute_limit) : std::string("unused")) + ");";
+    };
+    if (!layout_ok) {
+      what = " a participant changed its point set in the last iteration;";
+    } else {
+      describe(vs, second_.name());
+      if (!serial_) describe(vf, first_.name());
+    }
+    throw ConvergenceError(
+        "coupling window " + std::to_string(r.window) + " (t = " + fmt(r.t0) + " s to " +
+        fmt(r.t1) + " s) did not converge in max_iterations = " + std::to_string(c.max_iterations) +
+        " iterations of " + name() + " with " + settings_.acceleration.method +
+        " acceleration:" + what +
+        " raise coupling.convergence.max_iterations, use iqn-ils acceleration or a smaller "
+        "window, or set coupling.continue_unconverged = true to accept such windows");
+  }
+
+  bool serial_;
+  std::unique_ptr<Acceleration> acceleration_;
+  InterfaceData in_first_, in_second_;    // inputs of the current iteration
+  InterfaceData out_first_, out_second_;  // outputs of the current iteration
+  std::vector<double> x_, h_, next_;      // scaled accelerated vectors
+  std::vector<double> scales_;            // per accelerated field
+};
+
+}  // namespace
+
+std::unique_ptr<CouplingScheme> make_implicit_scheme(bool serial, const SchemeSettings& settings,
+                                                     Participant& first, Participant& second) {
+  return std::make_unique<ImplicitScheme>(serial, settings, first, second);
+}
+
+}  // namespace fsi::coupling

@@ -1,0 +1,18 @@
+# Unit tests of the coupling schemes, accelerations and the oscillator (helper "schemes").
+if(NOT TARGET fsi_coupling)
+  return()
+endif()
+if(NOT TARGET fsi_oscillator)  # until the top level lists oscillator/
+  add_subdirectory(${PROJECT_SOURCE_DIR}/oscillator ${CMAKE_BINARY_DIR}/oscillator_from_tests)
+endif()
+add_executable(test_coupling
+  test_oscillator_exact.cpp
+  test_acceleration.cpp
+  test_scheme_orders.cpp
+  test_scheme_stability.cpp
+  test_scheme_state.cpp)
+target_link_libraries(test_coupling PRIVATE fsi_oscillator fsi_coupling GTest::gtest_main)
+gtest_discover_tests(test_coupling
+  TEST_PREFIX "coupler."
+  PROPERTIES LABELS "unit" TIMEOUT 60
+  DISCOVERY_TIMEOUT 30)

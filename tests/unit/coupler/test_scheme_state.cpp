@@ -1,0 +1,172 @@
+// Scheme state: checkpoints restart bitwise identically, phase switches keep the interface
+// values without a new initial exchange, bad input is reported clearly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "fsi/error.hpp"
+#include "oscillator_run.hpp"
+
+using namespace fsi::coupling;
+using namespace fsi::coupling::testing;
+
+namespace {
+
+OscillatorParams params() {
+  OscillatorParams p;
+  p.m1 = 0.2;
+  p.k12 = 8.0;
+  p.x0 = {1.0, -0.5};
+  return p;
+}
+
+// Counts the zero-length (initialisation) requests a participant gets.
+class Counting : public Participant {
+ public:
+  explicit Counting(Participant& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  void start_advance(const WindowRequest& r, const InterfaceData& in) override {
+    if (r.t1 == r.t0) ++init_calls;
+    inner_.start_advance(r, in);
+  }
+  WindowResult finish_advance(InterfaceData& out) override { return inner_.finish_advance(out); }
+  int init_calls = 0;
+
+ private:
+  Participant& inner_;
+};
+
+// Sends a NaN at its second window.
+class Poisoned : public Participant {
+ public:
+  std::string name() const override { return "poisoned"; }
+  void start_advance(const WindowRequest& r, const InterfaceData&) override { window_ = r.window; }
+  WindowResult finish_advance(InterfaceData& out) override {
+    out = InterfaceData{};
+    out.ids = {7, 42};
+    auto v = out.add_field("force", 3);
+    if (window_ == 1) v[4] = std::numeric_limits<double>::quiet_NaN();
+    return {};
+  }
+
+ private:
+  std::int64_t window_ = 0;
+};
+
+}  // namespace
+
+TEST(SchemeState, RestartFromCheckpointIsBitwiseIdentical) {
+  const auto p = params();
+  const int n = 30;
+  const double dt = 0.05;
+  for (const char* scheme : {"serial-implicit", "parallel-implicit", "serial-explicit"}) {
+    for (const char* acc : {"iqn-ils", "aitken"}) {
+      SchemeSettings s = implicit_settings(acc, 1e-9);
+      OscillatorRun whole(p, scheme, s);
+      std::vector<WindowStats> ref;
+      for (int w = 0; w < 2 * n; ++w)
+        ref.push_back(whole.coupling->run_window(w, w * dt, (w + 1) * dt, 0.0, dt / 3));
+
+      std::string scheme_bytes, m1_bytes, m2_bytes;
+      {
+        OscillatorRun first_half(p, scheme, s);
+        for (int w = 0; w < n; ++w) first_half.coupling->run_window(w, w * dt, (w + 1) * dt, 0.0, dt / 3);
+        scheme_bytes = first_half.coupling->save();
+        m1_bytes = first_half.mass1.mass().save();
+        m2_bytes = first_half.mass2.mass().save();
+      }
+      OscillatorRun resumed(p, scheme, s);
+      resumed.coupling->load(scheme_bytes);
+      resumed.mass1.mass().load(m1_bytes);
+      resumed.mass2.mass().load(m2_bytes);
+      for (int w = n; w < 2 * n; ++w) {
+        const auto st = resumed.coupling->run_window(w, w * dt, (w + 1) * dt, 0.0, dt / 3);
+        EXPECT_EQ(st.iterations, ref[std::size_t(w)].iterations) << scheme << " " << acc << " " << w;
+      }
+      const auto a = whole.state(), b = resumed.state();
+      for (int i = 0; i < 2; ++i) {
+        EXPECT_EQ(a.x[std::size_t(i)], b.x[std::size_t(i)]) << scheme << " " << acc;
+        EXPECT_EQ(a.v[std::size_t(i)], b.v[std::size_t(i)]) << scheme << " " << acc;
+      }
+      EXPECT_EQ(whole.coupling->save(), resumed.coupling->save()) << scheme << " " << acc;
+    }
+  }
+}
+
+TEST(SchemeState, LoadRejectsStateOfAnotherScheme) {
+  const auto p = params();
+  OscillatorRun a(p, "serial-implicit", implicit_settings("iqn-ils"));
+  a.coupling->run_window(0, 0.0, 0.1, 0.0, 0.0);
+  OscillatorRun b(p, "parallel-implicit", implicit_settings("iqn-ils"));
+  EXPECT_THROW(b.coupling->load(a.coupling->save()), fsi::UserError);
+  OscillatorRun c(p, "serial-implicit", implicit_settings("aitken"));
+  EXPECT_THROW(c.coupling->load(a.coupling->save()), fsi::UserError);
+  EXPECT_THROW(c.coupling->load("garbage"), fsi::UserError);
+}
+
+// Schedule phases: explicit first, then implicit adopting the interface values; the
+// participants see one initial exchange in all (three zero-length requests: second, first,
+// second), and the implicit phase converges to the monolithic step from the phase's state.
+TEST(SchemeState, PhaseSwitchAdoptsInterfaceWithoutNewInitialisation) {
+  const auto p = params();
+  fsi::oscillator::OscillatorParticipant m2(p, 2), m1(p, 1);
+  Counting c2(m2), c1(m1);
+  auto phase1 = make_scheme("serial-explicit", SchemeSettings{}, c2, c1);
+  const double dt = 0.02;
+  for (int w = 0; w < 10; ++w) phase1->run_window(w, w * dt, (w + 1) * dt, 0.0, 0.0);
+  auto phase2 = make_scheme("serial-implicit", implicit_settings("iqn-ils"), c2, c1);
+  phase2->adopt_interface(*phase1);
+  EXPECT_TRUE(phase2->initialized());
+  for (int w = 10; w < 20; ++w) {
+    const auto st = phase2->run_window(w, w * dt, (w + 1) * dt, 0.0, 0.0);
+    EXPECT_TRUE(st.converged);
+    EXPECT_GE(st.iterations, 2);
+  }
+  EXPECT_EQ(c1.init_calls, 2);
+  EXPECT_EQ(c2.init_calls, 1);
+  EXPECT_EQ(phase2->last_second().fields.at(0).values.at(0), m1.mass().position());
+}
+
+TEST(SchemeState, NanIsBlowUpNamingFieldAndPoint) {
+  const auto p = params();
+  Poisoned bad;
+  fsi::oscillator::OscillatorParticipant m1(p, 1);
+  auto s = make_scheme("parallel-explicit", SchemeSettings{}, bad, m1);
+  // mass 1 reads "force" from a two-point set: it rejects that, so use an explicit check of
+  // the scheme alone: the poisoned first participant is checked before mass 1 runs.
+  try {
+    s->run_window(0, 0.0, 0.1, 0.0, 0.0);
+  } catch (const fsi::BlowUpError&) {
+    FAIL() << "window 0 is clean";
+  } catch (const fsi::UserError& e) {
+    // mass 1 refuses the foreign data layout: fine, what matters is the next check.
+  }
+  Poisoned bad2;
+  Poisoned other;
+  auto t = make_scheme("serial-explicit", SchemeSettings{}, bad2, other);
+  t->run_window(0, 0.0, 0.1, 0.0, 0.0);
+  try {
+    t->run_window(1, 0.1, 0.2, 0.0, 0.0);
+    FAIL() << "NaN not detected";
+  } catch (const fsi::BlowUpError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'force'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("point id 42"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("window 1"), std::string::npos) << msg;
+  }
+}
+
+TEST(SchemeState, BadArgumentsAreUserErrors) {
+  const auto p = params();
+  fsi::oscillator::OscillatorParticipant m2(p, 2), m1(p, 1);
+  EXPECT_THROW(make_scheme("serial-magic", SchemeSettings{}, m2, m1), fsi::UserError);
+  SchemeSettings s;
+  s.convergence.min_iterations = 5;
+  s.convergence.max_iterations = 2;
+  EXPECT_THROW(make_scheme("serial-implicit", s, m2, m1), fsi::UserError);
+  auto ok = make_scheme("serial-implicit", SchemeSettings{}, m2, m1);
+  EXPECT_THROW(ok->run_window(0, 1.0, 1.0, 0.0, 0.0), fsi::UserError);
+  EXPECT_EQ(WindowStats::csv_columns().size(), WindowStats{}.csv_row().size());
+}
