@@ -11,5 +11,8 @@ target_include_directories(fsi_oscillator PUBLIC ${CMAKE_CURRENT_LIST_DIR}/inclu
 target_link_libraries(fsi_oscillator PUBLIC fsi_coupling)
 
 # fsi-oscillator program (lead): the mass behind the transport's participant API.
-add_executable(fsi-oscillator ${CMAKE_CURRENT_LIST_DIR}/app/main.cpp ${CMAKE_CURRENT_LIST_DIR}/app/oscillator_schema.cpp)
-target_link_libraries(fsi-oscillator PRIVATE fsi_oscillator fsi_common)
+# (guarded by "schemes" so that a tree without app/ still configures)
+if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/app/main.cpp)
+  add_executable(fsi-oscillator ${CMAKE_CURRENT_LIST_DIR}/app/main.cpp ${CMAKE_CURRENT_LIST_DIR}/app/oscillator_schema.cpp)
+  target_link_libraries(fsi-oscillator PRIVATE fsi_oscillator fsi_common)
+endif()
