@@ -18,6 +18,7 @@ void build_contact_list(SolidModel& m) {
   ContactList& c = m.contact;
   const double h = m.params.spacing;
   const double cut = (kReach + m.params.contact_skin) * h;
+  if (m.nranks > 1) update_contact_ghosts(m, cut);
   const auto nl = std::size_t(m.n_local), no = std::size_t(m.n_own);
   // Cell list over the local (owned + ghost) bounding box.
   double lo[3] = {m.x[0], m.y[0], m.z[0]}, hi[3] = {m.x[0], m.y[0], m.z[0]};

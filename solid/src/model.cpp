@@ -66,6 +66,7 @@ SolidModel::SolidModel(SolidParams prm, MPI_Comm c) : params(std::move(prm)), co
   std::sort(ghosts.begin(), ghosts.end());
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
   n_local = n_own + std::int32_t(ghosts.size());
+  n_bond_local = n_local;
   auto local_of = [&](std::int64_t q) -> std::int32_t {
     if (q >= block.first && q < block.first + block.count) return std::int32_t(q - block.first);
     return n_own + std::int32_t(std::lower_bound(ghosts.begin(), ghosts.end(), q) - ghosts.begin());
@@ -185,6 +186,7 @@ SolidModel::SolidModel(SolidParams prm, MPI_Comm c) : params(std::move(prm)), co
 void SolidModel::exchange_positions() {
   double* arrays[3] = {x.data(), y.data(), z.data()};
   exchange.exchange(arrays);
+  contact_exchange.exchange(arrays);
 }
 
 double SolidModel::stable_dt() const {

@@ -8,9 +8,10 @@
 // One contact spring stiffens a particle by k V/δ (force density per m); the stable step adds
 // kContactSprings of them to the Silling–Askari sum. Candidate pairs (r < 1.35 Δ_s + skin)
 // come from a cell list rebuilt when any particle moved more than skin/2 since the last build.
-// Partners must be owned or ghost particles (ghosts: the δ-neighbourhood in the reference
-// configuration), so fragments that travel farther than δ − 1.35 Δ_s across a rank boundary
-// are not seen by contact (a known limit of this implementation).
+// On several ranks each rebuild also refreshes the contact ghosts: the owned positions are
+// all-gathered, and every off-rank particle within the candidate distance of an owned one that
+// is not already a bond ghost becomes a contact ghost (exchanged every step like bond ghosts),
+// so fragments meet across rank boundaries exactly as on one rank.
 #include <cstdint>
 #include <vector>
 
@@ -27,12 +28,15 @@ struct ContactList {
   std::vector<double> distance;     // d_ij (m)
   std::vector<double> xb, yb, zb;   // owned positions at the last build
   std::vector<std::int32_t> cell_head, cell_next;  // scratch for the cell list
+  std::vector<double> gx, gy, gz;                  // all-gathered positions (several ranks)
   std::int64_t builds = 0;
 };
 
 // Contact stiffness factor k (N/m^6), see above.
 double contact_stiffness(const SolidModel& m);
 void build_contact_list(SolidModel& m);
+// Several ranks: refresh the contact ghosts and their exchange (collective; see above).
+void update_contact_ghosts(SolidModel& m, double cut);
 // True on every rank when some particle moved more than skin/2 (collective).
 bool contact_needs_rebuild(const SolidModel& m);
 // Adds contact force densities to m.fx/fy/fz (pairs and walls).

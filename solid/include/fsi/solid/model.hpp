@@ -82,6 +82,7 @@ class SolidModel {
   int rank = 0, nranks = 1;
   IndexBlock block;  // owned global ids
   std::int32_t n_own = 0, n_local = 0;
+  std::int32_t n_bond_local = 0;  // owned + bond ghosts; contact ghosts follow up to n_local
   std::vector<std::int64_t> gid;  // local -> global (n_local)
   std::vector<double> X0, Y0, Z0;  // reference positions (n_local)
   std::vector<double> x, y, z;     // current positions (n_local; ghosts exchanged)
@@ -96,7 +97,8 @@ class SolidModel {
   std::vector<std::uint8_t> marker_allowed;  // n_own: not clamped, not in a nomarker region
   std::vector<std::int32_t> face_bond;       // 6 per owned particle: bond id of ±x,±y,±z or -1
   BondList bonds;
-  GhostExchange exchange;
+  GhostExchange exchange;          // bond ghosts (fixed)
+  GhostExchange contact_exchange;  // contact ghosts (rebuilt with the contact list)
   ContactList contact;
 
   double time = 0.0;

@@ -1,0 +1,34 @@
+# Solid verification cases: each program reads configs/verification/solid_<case>.toml, runs the
+# physics, writes metrics.json (fsi::Metrics) to its output folder and fails on a missed tolerance.
+set(solid_mpi_env OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo OMPI_ALLOW_RUN_AS_ROOT=1
+    OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+set(solid_cfg ${PROJECT_SOURCE_DIR}/configs/verification)
+set(solid_out ${CMAKE_BINARY_DIR}/verification/solid)
+
+function(solid_verify name)  # name [NP n] [LABELS ...] [TIMEOUT s] [ARGS ...]
+  cmake_parse_arguments(V "" "NP;TIMEOUT;TEST;SCENE" "LABELS;ARGS" ${ARGN})
+  if(NOT V_NP)
+    set(V_NP 1)
+  endif()
+  if(NOT V_TIMEOUT)
+    set(V_TIMEOUT 120)
+  endif()
+  if(NOT V_TEST)
+    set(V_TEST solid_${name})
+  endif()
+  if(NOT V_SCENE)
+    set(V_SCENE ${name})
+  endif()
+  add_test(NAME ${V_TEST}
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${V_NP} $<TARGET_FILE:verify_solid_${name}>
+                   ${solid_cfg}/solid_${V_SCENE}.toml ${solid_out}/${V_TEST} ${V_ARGS})
+  set_tests_properties(${V_TEST} PROPERTIES LABELS "verification;${V_LABELS}" TIMEOUT ${V_TIMEOUT}
+                       ENVIRONMENT "${solid_mpi_env}")
+endfunction()
+
+foreach(case energy)
+  add_executable(verify_solid_${case} verify_${case}.cpp)
+  target_link_libraries(verify_solid_${case} PRIVATE fsi_solid)
+endforeach()
+
+solid_verify(energy TIMEOUT 120)
