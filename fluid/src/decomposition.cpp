@@ -2,6 +2,7 @@
 #include "fluid/decomposition.hpp"
 
 #include <string>
+#include <utility>
 
 #include "fsi/error.hpp"
 
@@ -58,7 +59,12 @@ Decomposition::Decomposition(MPI_Comm comm, const Options& options)
     throw UserError("fluid decomposition: dims " + std::to_string(dims[0]) + " x " +
                     std::to_string(dims[1]) + " do not multiply to the " + std::to_string(nranks) +
                     " ranks; set them so that P1*P2 = ranks, or 0 to choose automatically");
+  const bool automatic = dims[0] == 0 && dims[1] == 0;
   MPI_Dims_create(nranks, 2, dims);
+  // MPI_Dims_create gives P1 >= P2; the larger factor on P2 is faster here (the 1 <-> 2
+  // transpose moves whole x rows: measured 0.12 ms vs 0.26 ms per 128x64x64 transpose on 2
+  // ranks, 1 x 2 vs 2 x 1).
+  if (automatic && dims[0] > dims[1]) std::swap(dims[0], dims[1]);
   dims_ = {dims[0], dims[1]};
   // P1 splits order[1] (stage 0) and order[0] (stages 1, 2); P2 splits order[2] and order[1].
   auto need = [&](int axis, int p) {

@@ -40,7 +40,7 @@ class Decomposition {
   struct Options {
     Int3 cells{};                     // global cells per axis
     std::array<bool, 3> periodic{};   // per axis
-    std::array<int, 2> dims{0, 0};    // P1, P2; 0 = chosen by MPI_Dims_create
+    std::array<int, 2> dims{0, 0};    // P1, P2; {0, 0} = MPI_Dims_create with P1 <= P2
     Int3 order{-1, -1, -1};           // {-1,..} = default_axis_order(periodic)
   };
 

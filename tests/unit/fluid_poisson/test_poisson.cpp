@@ -65,17 +65,28 @@ bool all_singular(const std::array<AxisBc, 3>& bc) {
   return true;
 }
 
-Decomposition::Options options(const std::array<int, 3>& n, const std::array<AxisBc, 3>& bc) {
+// Rank layouts to try: automatic, and all ranks on P1 when that differs.
+std::vector<std::array<int, 2>> dims_variants() {
+  int p = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &p);
+  if (p == 1) return {{0, 0}};
+  return {{0, 0}, {p, 1}};
+}
+
+Decomposition::Options options(const std::array<int, 3>& n, const std::array<AxisBc, 3>& bc,
+                               const std::array<int, 2>& dims = {0, 0}) {
   Decomposition::Options o;
   o.cells = n;
+  o.dims = dims;
   for (int a = 0; a < 3; ++a) o.periodic[std::size_t(a)] = bc[std::size_t(a)].lower == Bc::Periodic;
   return o;
 }
 
 // Solves on the decomposition with f given globally, returns the global solution on every rank.
 std::vector<double> solve_global(const GlobalGrid& g, const std::vector<double>& f, double alpha,
-                                 double beta, double spacing) {
-  Decomposition d(MPI_COMM_WORLD, options(g.n, g.bc));
+                                 double beta, double spacing,
+                                 const std::array<int, 2>& dims = {0, 0}) {
+  Decomposition d(MPI_COMM_WORLD, options(g.n, g.bc, dims));
   PoissonSolver solver(d, g.bc, spacing, FFTW_ESTIMATE);
   const Extent& e = d.home();
   fsi::fluid::test::Block field(e.n[0], e.n[1], e.n[2]);
@@ -109,8 +120,8 @@ std::vector<double> random_rhs(const GlobalGrid& g) {
 
 // max |A phi - f| / max |f| over the unknowns, with the compatible part of f for singular cases.
 double relative_residual(const GlobalGrid& g, std::vector<double> f, double alpha, double beta,
-                         double spacing) {
-  const std::vector<double> phi = solve_global(g, f, alpha, beta, spacing);
+                         double spacing, const std::array<int, 2>& dims) {
+  const std::vector<double> phi = solve_global(g, f, alpha, beta, spacing, dims);
   if (alpha == 0.0 && all_singular(g.bc)) {
     double mean = 0.0;
     for (double v : f) mean += v;
@@ -140,11 +151,13 @@ void check_residuals(const std::array<AxisBc, 3>& bc) {
   const double dx = 0.1;
   const std::vector<double> f = random_rhs(g);
   // Poisson, and implicit diffusion with a = 0.7 Δ² (a typical nu dt / 2 ratio).
-  const double rp = relative_residual(g, f, 0.0, 1.0, dx);
-  const double rh = relative_residual(g, f, 1.0, -0.7 * dx * dx, dx);
-  EXPECT_LT(rp, 1e-12) << "Poisson " << name(bc);
-  EXPECT_LT(rh, 1e-12) << "Helmholtz " << name(bc);
-  worst().residual = std::max({worst().residual, rp, rh});
+  for (const auto& dims : dims_variants()) {
+    const double rp = relative_residual(g, f, 0.0, 1.0, dx, dims);
+    const double rh = relative_residual(g, f, 1.0, -0.7 * dx * dx, dx, dims);
+    EXPECT_LT(rp, 1e-12) << "Poisson " << name(bc) << " dims " << dims[0] << "x" << dims[1];
+    EXPECT_LT(rh, 1e-12) << "Helmholtz " << name(bc) << " dims " << dims[0] << "x" << dims[1];
+    worst().residual = std::max({worst().residual, rp, rh});
+  }
 }
 
 TEST(PoissonResidual, EveryCellCentredPairOnEveryAxis) {
