@@ -10,7 +10,8 @@ add_executable(test_coupling
   test_acceleration.cpp
   test_scheme_orders.cpp
   test_scheme_stability.cpp
-  test_scheme_state.cpp)
+  test_scheme_state.cpp
+  test_scheme_pointset.cpp)
 target_link_libraries(test_coupling PRIVATE fsi_oscillator fsi_coupling GTest::gtest_main)
 gtest_discover_tests(test_coupling
   TEST_PREFIX "coupler."
