@@ -7,3 +7,8 @@ target_link_libraries(fsi_solid PUBLIC MPI::MPI_CXX Eigen3::Eigen fsi_common ${H
 
 add_executable(fsi-solid app/main.cpp)
 target_link_libraries(fsi-solid PRIVATE fsi_solid)
+
+# The solid benchmark lives in bench/solid; add it here unless a bench/CMakeLists.txt does.
+if(NOT EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt AND EXISTS ${PROJECT_SOURCE_DIR}/bench/solid/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/solid ${CMAKE_BINARY_DIR}/bench/solid)
+endif()
