@@ -23,6 +23,8 @@ Stepper::Stepper(const Decomposition& decomp, const Grid& grid, const BoundaryCo
   rhs_old_ = Velocity(n[0], n[1], n[2]);
   phi_ = Field(n[0], n[1], n[2]);
   work_ = Field(n[0], n[1], n[2]);
+  if (settings_.forcing == Forcing::FlowRate)
+    flow_rate_ = std::make_unique<FlowRateForcing>(grid, bc, settings.flow_dir, settings.bulk_velocity);
   if (settings_.diffusion == Diffusion::Implicit)
     for (int c = 0; c < 3; ++c)
       helmholtz_[c] = std::make_unique<PoissonSolver>(decomp, velocity_axis_bcs(bc, c),
@@ -117,13 +119,17 @@ void Stepper::implicit_diffusion(Field& u, int c, int r, double dt) {
 }
 
 double Stepper::constrain_fluxes(Velocity& vel, int r, double dt) {
-  (void)r;
-  (void)dt;
   double shift = 0.0;
-  if (settings_.forcing == Forcing::FlowRate) {
-    Field& u = vel[settings_.flow_dir];
-    shift = settings_.bulk_velocity - bulk_velocity(u, grid_, comm_);
-    add_constant(u, shift);
+  if (flow_rate_) {
+    const int f = settings_.flow_dir;
+    const double a = settings_.diffusion == Diffusion::Implicit ? 0.5 * Rk3::gamma[r] * dt * settings_.nu : 0.0;
+    const Field* unit = nullptr;
+    if (a > 0.0 && flow_rate_->needs_unit_response()) {
+      work_.fill(1.0);
+      helmholtz_[f]->solve_helmholtz(work_, a);
+      unit = &work_;
+    }
+    shift = flow_rate_->apply(vel[f], a, comm_, unit);
     bounds_.velocity(vel);
   }
   if (bounds_.conditions().has_outflow()) correct_outflow_flux(vel, bounds_.conditions(), grid_, comm_);

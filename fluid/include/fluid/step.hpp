@@ -8,6 +8,7 @@
 
 #include "fluid/bc.hpp"
 #include "fluid/field.hpp"
+#include "fluid/flow_rate.hpp"
 #include "fluid/grid.hpp"
 #include "fluid/settings.hpp"
 #include "fluid/state.hpp"
@@ -72,6 +73,7 @@ class Stepper {
   Velocity rhs_, rhs_old_;  // RK3 right-hand sides of this and the previous substep
   Field phi_;               // pressure correction
   Field work_;              // scratch (Laplacian)
+  std::unique_ptr<FlowRateForcing> flow_rate_;
   ForcingHook* hook_ = nullptr;
 };
 

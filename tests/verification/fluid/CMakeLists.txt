@@ -20,3 +20,5 @@ endfunction()
 
 fluid_verify_case(fluid_verify_tgv tgv 1 60 "verification")
 fluid_verify_case(fluid_verify_tgv_128 tgv 1 600 "verification;slow" --slow)
+fluid_verify_case(fluid_verify_poiseuille poiseuille 1 60 "verification")
+fluid_verify_case(fluid_verify_poiseuille_startup startup 1 60 "verification")

@@ -1,7 +1,5 @@
 #include "harness.hpp"
 namespace fsi::fluid::verify {
-int poiseuille(const Context&) { return 1; }
-int startup(const Context&) { return 1; }
 int developing(const Context&) { return 1; }
 int divergence_free(const Context&) { return 1; }
 int decomposition(const Context&) { return 1; }
