@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fluid/decomposition.hpp"
+#include "fsi/error.hpp"
 #include "ghosted_block.hpp"
 #include "fluid/poisson.hpp"
 #include "reference_operator.hpp"
@@ -24,12 +25,16 @@ namespace {
 // Worst figures over all cases, printed by rank 0 at the end of each suite for the record.
 struct Worst {
   double residual = 0.0, order_min = 1e9, order_max = 0.0;
-  void print(const char* what) const {
+  void print_residual(const char* what) const {
+    if (rank0()) std::printf("%s: worst relative residual %.3e\n", what, residual);
+  }
+  void print_order() const {
+    if (rank0()) std::printf("observed order %.4f..%.4f\n", order_min, order_max);
+  }
+  static bool rank0() {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    if (rank == 0)
-      std::printf("%s: worst relative residual %.3e, observed order %.4f..%.4f\n", what,
-                  residual, order_min, order_max);
+    return rank == 0;
   }
 };
 Worst& worst() {
@@ -85,8 +90,9 @@ Decomposition::Options options(const std::array<int, 3>& n, const std::array<Axi
 // Solves on the decomposition with f given globally, returns the global solution on every rank.
 std::vector<double> solve_global(const GlobalGrid& g, const std::vector<double>& f, double alpha,
                                  double beta, double spacing,
-                                 const std::array<int, 2>& dims = {0, 0}) {
-  Decomposition d(MPI_COMM_WORLD, options(g.n, g.bc, dims));
+                                 const std::array<int, 2>& dims = {0, 0},
+                                 MPI_Comm comm = MPI_COMM_WORLD) {
+  Decomposition d(comm, options(g.n, g.bc, dims));
   PoissonSolver solver(d, g.bc, spacing, FFTW_ESTIMATE);
   const Extent& e = d.home();
   fsi::fluid::test::Block field(e.n[0], e.n[1], e.n[2]);
@@ -101,7 +107,7 @@ std::vector<double> solve_global(const GlobalGrid& g, const std::vector<double>&
     for (int j = 0; j < e.n[1]; ++j)
       for (int i = 0; i < e.n[0]; ++i)
         local[g.index(e.lo[0] + i, e.lo[1] + j, e.lo[2] + k)] = field(i + 1, j + 1, k + 1);
-  MPI_Allreduce(local.data(), phi.data(), int(g.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(local.data(), phi.data(), int(g.size()), MPI_DOUBLE, MPI_SUM, comm);
   return phi;
 }
 
@@ -164,7 +170,7 @@ TEST(PoissonResidual, EveryCellCentredPairOnEveryAxis) {
   for (const auto& bx : kCellPairs)
     for (const auto& by : kCellPairs)
       for (const auto& bz : kCellPairs) check_residuals({bx, by, bz});
-  worst().print("cell pairs");
+  worst().print_residual("cell pairs");
 }
 
 TEST(PoissonResidual, FaceLocatedUnknownOnEachAxis) {
@@ -177,7 +183,7 @@ TEST(PoissonResidual, FaceLocatedUnknownOnEachAxis) {
         bc[std::size_t(a)] = face;
         check_residuals(bc);
       }
-  worst().print("face pairs");
+  worst().print_residual("cell and face pairs");
 }
 
 // Manufactured eigenfunction per axis (satisfies the pair's continuous BC on [0, 1]).
@@ -250,7 +256,48 @@ TEST(PoissonConvergence, SecondOrderForEachPairOnEachAxis) {
       bc[std::size_t(a)] = face;
       check_order(bc);
     }
-  worst().print("convergence");
+  worst().print_order();
+}
+
+// The distributed solution equals a one-rank solve of the same problem (every rank solves it
+// alone on MPI_COMM_SELF) to round-off: the property the fluid's decomposition-invariance check
+// (1e-12 across 1, 2, 4 ranks) builds on.
+TEST(PoissonInvariance, SameSolutionOnOneRankAndOnTheDecomposition) {
+  const std::array<std::array<AxisBc, 3>, 3> cases = {
+      std::array<AxisBc, 3>{kCellPairs[0], kCellPairs[1], kCellPairs[0]},   // channel p
+      std::array<AxisBc, 3>{kCellPairs[3], kCellPairs[1], kCellPairs[0]},   // in/outflow p
+      std::array<AxisBc, 3>{kFacePairs[2], kCellPairs[2], kCellPairs[0]}};  // u, in/outflow
+  for (const auto& bc : cases)
+    for (const auto& dims : dims_variants()) {
+      GlobalGrid g;
+      g.n = {16, 12, 10};
+      g.bc = bc;
+      const std::vector<double> f = random_rhs(g);
+      for (const auto& [alpha, beta] : {std::pair{0.0, 1.0}, std::pair{1.0, -0.02}}) {
+        const auto dist = solve_global(g, f, alpha, beta, 0.1, dims);
+        const auto serial = solve_global(g, f, alpha, beta, 0.1, {0, 0}, MPI_COMM_SELF);
+        double diff = 0.0, scale = 0.0;
+        for (std::size_t q = 0; q < g.size(); ++q) {
+          diff = std::max(diff, std::abs(dist[q] - serial[q]));
+          scale = std::max(scale, std::abs(serial[q]));
+        }
+        EXPECT_LT(diff / scale, 1e-13) << name(bc) << " alpha " << alpha;
+      }
+    }
+}
+
+// Mistakes a scene can make come back as UserError with a message, not as a crash.
+TEST(PoissonErrors, UnsupportedOrInconsistentSetupsAreUserErrors) {
+  const AxisBc per{}, nn{Bc::Neumann, Bc::Neumann, Location::Cell};
+  EXPECT_THROW(axis_spectrum(8, AxisBc{Bc::Periodic, Bc::Neumann, Location::Cell}), fsi::UserError);
+  EXPECT_THROW(axis_spectrum(8, AxisBc{Bc::Neumann, Bc::Neumann, Location::Face}), fsi::UserError);
+  Decomposition::Options o;
+  o.cells = {8, 8, 8};
+  o.periodic = {true, false, true};
+  Decomposition d(MPI_COMM_WORLD, o);
+  EXPECT_THROW(PoissonSolver(d, {nn, nn, per}, 0.1, FFTW_ESTIMATE), fsi::UserError);
+  o.dims = {3, 5};
+  EXPECT_THROW(Decomposition(MPI_COMM_WORLD, o), fsi::UserError);
 }
 
 }  // namespace
