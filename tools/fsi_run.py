@@ -138,6 +138,11 @@ def main():
     scene = os.path.join(out, "scene.toml")
     log = os.path.join(out, "run.log")
     env = dict(os.environ)
+    # Open MPI on loopback only, oversubscription allowed, root allowed (DESIGN.md §7).
+    env.update(OMPI_MCA_btl_tcp_if_include="lo", OMPI_MCA_oob_tcp_if_include="lo",
+               OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_btl="self,vader,tcp")
+    env.pop("FSI_ENDPOINT", None)
     env["FSI_RUN_TOKEN"] = secrets.token_hex(16)
     common = [scene, "--out", out] + (["--restart", os.path.abspath(args.restart)] if args.restart else [])
     parts = plan["participants"]
@@ -145,6 +150,12 @@ def main():
         p = parts[0]
         cmds = [mpirun_base() + ["-np", str(p["ranks"]), p["exe"], *common, "--name", p["name"]]]
         sys.exit(run_logged(cmds, log, env))
+    # Control channel: an ipc socket in the run directory (loopback only); ipc paths are limited
+    # to ~107 bytes, so long directories fall back to /tmp.
+    sock = os.path.join(out, "control.sock")
+    if len(sock) > 100:
+        sock = os.path.join(tempfile.gettempdir(), f"fsi-{env['FSI_RUN_TOKEN'][:12]}.sock")
+    env["FSI_ENDPOINT"] = "ipc://" + sock
     coupler = os.path.join(bindir, "fsi-coupler")
     if plan["launch"] == "mpmd":
         cmd = mpirun_base() + ["-np", "1", coupler, *common]

@@ -29,6 +29,8 @@ const Schema& common_schema() {
             {"fluid", "solid"}},
            {"sends", Type::StringList, "[]", "",
             "Interface fields it sends each window, as \"name:components\" (e.g. [\"force:3\"])."},
+           {"sections", Type::StringList, "[]", "",
+            "Further top-level sections its program reads and validates (besides the one named after it)."},
        },
        true},
       {"output",

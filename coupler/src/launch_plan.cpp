@@ -14,6 +14,7 @@ LaunchPlan check_scene(fsi::config::Scene& scene) {
   scene.validate(fsi::config::common_schema(), {"*"});
   LaunchPlan plan;
   std::vector<std::string> names;
+  std::vector<std::string> owned;  // top-level sections validated by the participant programs
   for (const auto& p : scene.tables("participant")) {
     const std::string name = p.string("name");
     for (const auto& n : names)
@@ -22,17 +23,19 @@ LaunchPlan check_scene(fsi::config::Scene& scene) {
                                  "verification", "coupler"})
       if (name == reserved) p.fail("name", "'" + name + "' is a reserved section name");
     names.push_back(name);
+    for (const auto& extra : p.strings("sections")) owned.push_back(extra);
     parse_field_specs(p.strings("sends"));
     plan.participants.push_back({name, p.string("program"), std::to_string(p.integer("ranks")), p.string("role")});
   }
   if (names.empty()) throw UserError(scene.file() + ": no [[participant]] given");
+  owned.insert(owned.end(), names.begin(), names.end());
   plan.launch = scene.table("run").string("launch");
   plan.standalone = names.size() == 1 && !has_coupling;
   if (plan.standalone) {
-    scene.validate({}, names);  // the top-level check only
+    scene.validate({}, owned);  // the top-level check only
     return plan;
   }
-  scene.validate(coupler_schema(), names);
+  scene.validate(coupler_schema(), owned);
   if (names.size() != 2)
     throw UserError(scene.file() + ": a coupled scene needs exactly two [[participant]] entries, found " +
                     std::to_string(names.size()));

@@ -1,0 +1,101 @@
+"""Helpers for the integration and verification tests that run whole scenes through the
+launcher (tools/fsi_run.py), as a user would with ./fsi run."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+ENV = dict(os.environ, OMPI_MCA_btl_tcp_if_include="lo", OMPI_MCA_oob_tcp_if_include="lo",
+           OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+           OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_btl="self,vader,tcp")
+
+
+class Runner:
+    def __init__(self, root, bindir, work):
+        self.root, self.bin, self.work = root, bindir, work
+        shutil.rmtree(work, ignore_errors=True)
+        os.makedirs(work)
+
+    def scene(self, rel):
+        return os.path.join(self.root, rel)
+
+    def command(self, scene, out, sets=(), launch=None, restart=None):
+        cmd = [sys.executable, os.path.join(self.root, "tools", "fsi_run.py"), "--bin", self.bin, scene,
+               "--out", out, "--force"]
+        for s in sets:
+            cmd += ["--set", s]
+        if launch:
+            cmd += ["--launch", launch]
+        if restart:
+            cmd += ["--restart", restart]
+        return cmd
+
+    def run(self, scene, name, sets=(), launch=None, restart=None, timeout=300):
+        """Runs a scene; returns (exit code, output text, metrics dict or None, out dir, seconds)."""
+        out = os.path.join(self.work, name)
+        t0 = time.time()
+        proc = subprocess.run(self.command(scene, out, sets, launch, restart), env=ENV, capture_output=True,
+                              text=True, timeout=timeout)
+        metrics = None
+        mpath = os.path.join(out, "metrics.json")
+        if os.path.exists(mpath):
+            with open(mpath) as f:
+                metrics = json.load(f)
+        return proc.returncode, proc.stdout + proc.stderr, metrics, out, time.time() - t0
+
+
+class Report:
+    """Collects checks and writes metrics.json in the project's format; exit code 1 on failure."""
+
+    def __init__(self, scene, path):
+        self.scene, self.path, self.checks, self.values, self.t0 = scene, path, [], {}, time.time()
+
+    def check(self, name, value, reference, tolerance, kind):
+        if kind == "abs":
+            ok = abs(value - reference) <= tolerance
+        elif kind == "rel":
+            ok = abs(value - reference) <= tolerance * abs(reference)
+        elif kind == "at_most":
+            ok = value <= reference
+        elif kind == "at_least":
+            ok = value >= reference
+        elif kind == "equal":
+            ok = value == reference
+        else:
+            raise ValueError(kind)
+        ok = bool(ok) and value == value
+        self.checks.append(dict(name=name, value=value, reference=reference, tolerance=tolerance, kind=kind,
+                                passed=ok))
+        print(f"{'passed' if ok else 'FAILED'}: {name}: value {value!r} reference {reference!r} "
+              f"tolerance {tolerance!r} ({kind})", flush=True)
+        return ok
+
+    def value(self, name, v):
+        self.values[name] = v
+        print(f"value: {name} = {v!r}", flush=True)
+
+    def finish(self):
+        passed = all(c["passed"] for c in self.checks) and bool(self.checks)
+        doc = dict(scene=self.scene, passed=passed, wall_time_s=time.time() - self.t0, checks=self.checks,
+                   values=self.values)
+        tmp = self.path + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(doc, f, indent=2)
+        os.replace(tmp, self.path)
+        print(f"{sum(c['passed'] for c in self.checks)} passed, {sum(not c['passed'] for c in self.checks)} failed")
+        sys.exit(0 if passed else 1)
+
+
+def args():
+    import argparse
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--root", required=True)
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--work", required=True)
+    return ap.parse_args()
+
+
+def value(metrics, key):
+    return metrics["values"][key] if metrics and key in metrics.get("values", {}) else float("nan")
