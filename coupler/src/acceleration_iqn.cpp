@@ -46,7 +46,7 @@ class IqnIls final : public Acceleration {
     Eigen::Map<Eigen::VectorXd> out(next.data(), n);
     if (filter_and_solve()) {
       out = hv;
-      out.noalias() += W_.leftCols(cols_) * alpha_.head(cols_);
+      out.noalias() -= W_.leftCols(cols_) * alpha_.head(cols_);
     } else {
       out = xv + omega0_ * r_;
     }
@@ -148,7 +148,8 @@ class IqnIls final : public Acceleration {
     --cols_;
   }
 
-  // QR of V with filtering; solves R alpha = -Q^T r_. False when no column is left.
+  // QR of V with filtering; solves R alpha = Q^T r_ (the update is then H - W alpha, the
+  // sign folded in so no temporary is needed). False when no column is left.
   bool filter_and_solve() {
     int k = 0;  // columns accepted into Q
     int j = 0;
@@ -174,7 +175,7 @@ class IqnIls final : public Acceleration {
       ++j;
     }
     if (k == 0) return false;
-    rhs_.head(k).noalias() = -(Q_.leftCols(k).transpose() * r_);
+    rhs_.head(k).noalias() = Q_.leftCols(k).transpose() * r_;
     alpha_.head(k) = rhs_.head(k);
     R_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(alpha_.head(k));
     return true;

@@ -134,12 +134,14 @@ void CouplingScheme::check_blowup(const InterfaceData& data, const std::string& 
            fmt(request.t0) + " s to " + fmt(request.t1) + " s), iteration " +
            std::to_string(request.iteration) + ", scheme " + name() + ": field '";
   };
-  const std::string advice =
-      implicit() ? " The implicit iteration diverges: use aitken or iqn-ils acceleration, a "
-                   "smaller relaxation or a smaller window."
-                 : " The explicit coupling is unstable (added-mass effect or a window too large "
-                   "for it): use an implicit scheme (serial-implicit with aitken or iqn-ils) or "
-                   "a smaller window.";
+  const auto advice = [&]() -> std::string {
+    return implicit()
+               ? " The implicit iteration diverges: use aitken or iqn-ils acceleration, a smaller "
+                 "relaxation or a smaller window."
+               : " The explicit coupling is unstable (added-mass effect or a window too large "
+                 "for it): use an implicit scheme (serial-implicit with aitken or iqn-ils) or a "
+                 "smaller window.";
+  };
   for (std::size_t f = 0; f < data.fields.size(); ++f) {
     const auto& field = data.fields[f];
     double m = 0.0;
@@ -149,13 +151,13 @@ void CouplingScheme::check_blowup(const InterfaceData& data, const std::string& 
         const std::size_t point = i / std::size_t(std::max(1, field.components));
         const std::string id = point < data.ids.size() ? std::to_string(data.ids[point]) : "?";
         throw BlowUpError(where() + field.name + "' sent by '" + sender_name +
-                          "' is not finite (" + fmt(v) + ") at point id " + id + "." + advice);
+                          "' is not finite (" + fmt(v) + ") at point id " + id + "." + advice());
       }
       m = std::max(m, std::abs(v));
     }
     if (m > settings_.blowup_limit)
       throw BlowUpError(where() + field.name + "' sent by '" + sender_name + "' reached |value| = " +
-                        fmt(m) + " > blowup_limit = " + fmt(settings_.blowup_limit) + "." + advice);
+                        fmt(m) + " > blowup_limit = " + fmt(settings_.blowup_limit) + "." + advice());
     auto& ref = refs[f];
     if (ref.open) {
       ref.magnitude = std::max(ref.magnitude, m);
@@ -163,7 +165,7 @@ void CouplingScheme::check_blowup(const InterfaceData& data, const std::string& 
       throw BlowUpError(where() + field.name + "' sent by '" + sender_name + "' reached |value| = " +
                         fmt(m) + ", more than blowup_growth = " + fmt(settings_.blowup_growth) +
                         " times its reference magnitude " + fmt(ref.magnitude) +
-                        " (largest |value| of the initial exchange and first window)." + advice);
+                        " (largest |value| of the initial exchange and first window)." + advice());
     }
   }
 }

@@ -46,7 +46,8 @@ void OscillatorMass::step(double dt, double f_next) {
 
 double OscillatorMass::advance(const coupling::WindowRequest& request,
                                std::optional<double> received) {
-  const std::string who = "oscillator mass " + std::to_string(which_);
+  // (built only on error: no allocation per window)
+  const auto who = [&] { return "oscillator mass " + std::to_string(which_); };
   if (request.t1 == request.t0) {  // initialisation: record, do not step
     substeps_last_ = 0;
     if (received) {
@@ -56,12 +57,12 @@ double OscillatorMass::advance(const coupling::WindowRequest& request,
       state_.a = (load_from_partner(partner_last_) - own_stiffness() * state_.x) / mass();
     }
     if (which_ == 2 && !has_partner_last_)
-      throw UserError(who + ": the force on mass 1 needs mass 1's position; it was not sent");
+      throw UserError(who() + ": the force on mass 1 needs mass 1's position; it was not sent");
     return output(partner_last_);
   }
-  if (!(request.t1 > request.t0)) throw UserError(who + ": window with t1 < t0");
+  if (!(request.t1 > request.t0)) throw UserError(who() + ": window with t1 < t0");
   if (!received)
-    throw UserError(who + ": Advance for window " + std::to_string(request.window) +
+    throw UserError(who() + ": Advance for window " + std::to_string(request.window) +
                     " carried no partner value (field '" +
                     (which_ == 1 ? force_field : position_field) + "')");
   if (request.iteration == 0) {
@@ -75,7 +76,7 @@ double OscillatorMass::advance(const coupling::WindowRequest& request,
     window_last_ = request.window;
   } else {
     if (!request.implicit || window_last_ != request.window)
-      throw UserError(who + ": iteration " + std::to_string(request.iteration) + " of window " +
+      throw UserError(who() + ": iteration " + std::to_string(request.iteration) + " of window " +
                       std::to_string(request.window) +
                       " without iteration 0 of an implicit window before it");
     state_ = saved_;

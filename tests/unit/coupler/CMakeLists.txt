@@ -17,3 +17,10 @@ gtest_discover_tests(test_coupling
   TEST_PREFIX "coupler."
   PROPERTIES LABELS "unit" TIMEOUT 60
   DISCOVERY_TIMEOUT 30)
+
+add_executable(test_coupling_alloc test_scheme_alloc.cpp)
+target_link_libraries(test_coupling_alloc PRIVATE fsi_oscillator fsi_coupling GTest::gtest_main)
+gtest_discover_tests(test_coupling_alloc
+  TEST_PREFIX "coupler."
+  PROPERTIES LABELS "unit" TIMEOUT 60
+  DISCOVERY_TIMEOUT 30)
