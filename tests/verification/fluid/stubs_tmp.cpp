@@ -1,6 +1,5 @@
 #include "harness.hpp"
 namespace fsi::fluid::verify {
-int developing(const Context&) { return 1; }
 int divergence_free(const Context&) { return 1; }
 int decomposition(const Context&) { return 1; }
 int implicit_diffusion(const Context&) { return 1; }
