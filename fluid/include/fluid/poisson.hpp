@@ -31,6 +31,7 @@
 #include <array>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "fluid/decomposition.hpp"
@@ -56,6 +57,13 @@ struct AxisSpectrum {
 };
 // Throws fsi::UserError for unsupported combinations (mismatched periodic, face NN/ND).
 AxisSpectrum axis_spectrum(int n, const AxisBc& bc);
+
+// FFTW planner wisdom: the plans FFTW_MEASURE chose. FFTW_MEASURE picks plans by timing, so two
+// runs may round differently; loading the wisdom a run saved (per rank) before making the solvers
+// gives the same plans again, hence bitwise-identical solves on restart. (FFTW_ESTIMATE is
+// deterministic but ~10x slower for the strided transforms here.)
+bool load_fftw_wisdom(const std::string& path);  // false when the file is absent or unreadable
+void save_fftw_wisdom(const std::string& path);  // throws fsi::UserError when it cannot write
 
 class PoissonSolver {
  public:

@@ -9,7 +9,8 @@ set(fluid_poisson_src_dir ${PROJECT_SOURCE_DIR}/fluid/src)
 add_library(fluid_poisson_under_test STATIC
   ${fluid_poisson_src_dir}/decomposition.cpp ${fluid_poisson_src_dir}/halo.cpp
   ${fluid_poisson_src_dir}/transpose.cpp ${fluid_poisson_src_dir}/poisson.cpp
-  ${fluid_poisson_src_dir}/poisson_spectrum.cpp ${fluid_poisson_src_dir}/poisson_lines.cpp)
+  ${fluid_poisson_src_dir}/poisson_spectrum.cpp ${fluid_poisson_src_dir}/poisson_lines.cpp
+  ${fluid_poisson_src_dir}/poisson_wisdom.cpp)
 target_include_directories(fluid_poisson_under_test PUBLIC
   ${PROJECT_SOURCE_DIR}/fluid/include ${PROJECT_SOURCE_DIR}/common/include)
 target_link_libraries(fluid_poisson_under_test PUBLIC MPI::MPI_CXX PkgConfig::FFTW)

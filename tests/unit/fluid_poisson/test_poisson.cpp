@@ -301,3 +301,36 @@ TEST(PoissonErrors, UnsupportedOrInconsistentSetupsAreUserErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// With the wisdom a run saved, a new planner finds every plan without measuring
+// (FFTW_WISDOM_ONLY would fail otherwise) and the solves are bitwise identical.
+TEST(PoissonWisdom, SavedWisdomReproducesThePlans) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const std::string path = ::testing::TempDir() + "fluid_poisson_wisdom_" + std::to_string(rank);
+  Decomposition::Options o;
+  o.cells = {24, 12, 16};
+  o.periodic = {true, false, true};
+  Decomposition d(MPI_COMM_WORLD, o);
+  const std::array<AxisBc, 3> bc{kCellPairs[0], kCellPairs[1], kCellPairs[0]};
+  std::vector<double> f(d.home().size());
+  for (std::size_t q = 0; q < f.size(); ++q) f[q] = std::sin(0.37 * double(q));
+  std::vector<double> a = f, b = f;
+  {
+    PoissonSolver measured(d, bc, 0.1, FFTW_MEASURE);
+    measured.solve(a, 0.0, 1.0);
+    save_fftw_wisdom(path);
+  }
+  fftw_forget_wisdom();
+  EXPECT_THROW(PoissonSolver(d, bc, 0.1, FFTW_MEASURE | FFTW_WISDOM_ONLY), fsi::UserError);
+  ASSERT_TRUE(load_fftw_wisdom(path));
+  PoissonSolver replayed(d, bc, 0.1, FFTW_MEASURE | FFTW_WISDOM_ONLY);
+  replayed.solve(b, 0.0, 1.0);
+  EXPECT_EQ(a, b);
+  EXPECT_FALSE(load_fftw_wisdom(path + ".absent"));
+  std::remove(path.c_str());
+}
+
+}  // namespace
