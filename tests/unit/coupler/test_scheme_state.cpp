@@ -170,3 +170,52 @@ TEST(SchemeState, BadArgumentsAreUserErrors) {
   EXPECT_THROW(ok->run_window(0, 1.0, 1.0, 0.0, 0.0), fsi::UserError);
   EXPECT_EQ(WindowStats::csv_columns().size(), WindowStats{}.csv_row().size());
 }
+
+namespace {
+// Records the order of start/finish calls of a pair of participants.
+class Logged : public Participant {
+ public:
+  Logged(Participant& inner, std::string tag, std::string& log)
+      : inner_(inner), tag_(std::move(tag)), log_(log) {}
+  std::string name() const override { return inner_.name(); }
+  void start_advance(const WindowRequest& r, const InterfaceData& in) override {
+    if (r.t1 > r.t0) log_ += "s" + tag_ + std::to_string(r.iteration) + " ";
+    inner_.start_advance(r, in);
+  }
+  WindowResult finish_advance(InterfaceData& out) override {
+    log_ += "f" + tag_ + " ";
+    return inner_.finish_advance(out);
+  }
+
+ private:
+  Participant& inner_;
+  std::string tag_;
+  std::string& log_;
+};
+}  // namespace
+
+// Serial schemes run first then second; parallel ones start both before finishing either
+// (so that network-backed participants compute at the same time).
+TEST(SchemeState, CallOrderSerialVersusParallel) {
+  const auto p = params();
+  struct Case {
+    const char* scheme;
+    const char* expected;  // one window, explicit or first iteration of implicit
+  };
+  for (const Case c : {Case{"serial-explicit", "s10 f1 s20 f2 "}, Case{"parallel-explicit", "s10 s20 f1 f2 "},
+                       Case{"serial-implicit", "s10 f1 s20 f2 s11 f1 s21 f2 "},
+                       Case{"parallel-implicit", "s10 s20 f1 f2 s11 s21 f1 f2 "}}) {
+    fsi::oscillator::OscillatorParticipant m2(p, 2), m1(p, 1);
+    std::string log;
+    Logged l2(m2, "1", log), l1(m1, "2", log);
+    SchemeSettings s = implicit_settings("iqn-ils");
+    s.convergence.min_iterations = 2;
+    s.convergence.max_iterations = 2;
+    s.continue_unconverged = true;
+    auto scheme = make_scheme(c.scheme, s, l2, l1);
+    scheme->initialize(0.0);
+    log.clear();
+    scheme->run_window(0, 0.0, 0.01, 0.0, 0.0);
+    EXPECT_EQ(log, c.expected) << c.scheme;
+  }
+}
