@@ -59,6 +59,8 @@ def resolve(args, bindir, tmp):
                 f"(set participant.program to a built program or a path)")
         p["exe"] = exe
         nxt = os.path.join(tmp, f"scene.{i}.toml")
+        # errors name the user's file and line: check the original scene first, then resolve
+        check_step([exe, scene, *sets, "--name", p["name"], "--check"], p["program"])
         check_step([exe, current, "--name", p["name"], "--check", "--resolved", nxt], p["program"])
         current = nxt
     return plan, current

@@ -222,8 +222,11 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
         st.phase = ph;
         std::printf("[coupler] t = %.6g s: phase '%s' (%s)\n", st.t, phases[ph].name.c_str(), scheme->name().c_str());
       }
-      double t1 = std::min(st.t + st.window_size, t_end);
-      if (ph + 1 < phases.size()) t1 = std::min(t1, phases[ph + 1].start);  // phases start on a window edge
+      // Fixed windows end at (n + 1) * window exactly (no accumulated round-off, so a run that
+      // stops early and restarts meets the same window edges as an uninterrupted one).
+      double t1 = adaptive ? st.t + st.window_size : double(st.window + 1) * window;
+      t1 = std::min(t1, t_end);
+      if (ph + 1 < phases.size()) t1 = std::min(t1, phases[ph + 1].start);  // adaptive windows stop at phases
       if (t_end - t1 < eps) t1 = t_end;
       const double dt = t1 - st.t;
       WindowStats s = scheme->run_window(st.window, st.t, t1, dt / phases[ph].substeps_first,

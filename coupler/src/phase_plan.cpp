@@ -48,6 +48,9 @@ std::vector<Phase> make_phases(const fsi::config::Scene& scene) {
     check_choice(s, "acceleration", kAccelerations);
     Phase next = phases.back();
     next.start = s.real("start");
+    const double n = next.start / c.real("window");
+    if (!c.boolean("adaptive_window") && std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
+      s.fail("start", "phases start on a window edge: make it a multiple of coupling.window");
     if (next.start <= phases.back().start && !(phases.size() == 1 && next.start == 0.0))
       s.fail("start", "phase starts must increase");
     next.name = s.string("name").empty() ? "phase " + std::to_string(phases.size()) : s.string("name");
