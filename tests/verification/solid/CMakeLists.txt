@@ -26,9 +26,17 @@ function(solid_verify name)  # name [NP n] [LABELS ...] [TIMEOUT s] [ARGS ...]
                        ENVIRONMENT "${solid_mpi_env}")
 endfunction()
 
-foreach(case energy)
+foreach(case energy wave static)
   add_executable(verify_solid_${case} verify_${case}.cpp)
   target_link_libraries(verify_solid_${case} PRIVATE fsi_solid)
 endforeach()
 
 solid_verify(energy TIMEOUT 120)
+solid_verify(wave TIMEOUT 120)
+# Run time against error: Δ_s and m sweep (bench/RESULTS.md, tools/plot_solid_sweep.py).
+solid_verify(wave TEST solid_wave_sweep LABELS slow TIMEOUT 3000
+             ARGS --set verify.resolutions=[4,6,8,12,16] --set verify.horizon_factors=[3.0,4.0])
+solid_verify(wave TEST solid_wave_sweep_nocorr LABELS slow TIMEOUT 3000
+             ARGS --set verify.resolutions=[4,6,8,12,16] --set solid.surface_correction=false
+                  --set verify.tolerance=0.12)
+solid_verify(static TIMEOUT 180)
