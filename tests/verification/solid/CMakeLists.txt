@@ -26,7 +26,7 @@ function(solid_verify name)  # name [NP n] [LABELS ...] [TIMEOUT s] [ARGS ...]
                        ENVIRONMENT "${solid_mpi_env}")
 endfunction()
 
-foreach(case energy wave static)
+foreach(case energy wave static fracture_energy)
   add_executable(verify_solid_${case} verify_${case}.cpp)
   target_link_libraries(verify_solid_${case} PRIVATE fsi_solid)
 endforeach()
@@ -40,3 +40,5 @@ solid_verify(wave TEST solid_wave_sweep_nocorr LABELS slow TIMEOUT 3000
              ARGS --set verify.resolutions=[4,6,8,12,16] --set solid.surface_correction=false
                   --set verify.tolerance=0.12)
 solid_verify(static TIMEOUT 180)
+solid_verify(fracture_energy TIMEOUT 60)
+solid_verify(fracture_energy TEST solid_fracture_energy_np3 NP 3 TIMEOUT 60)
