@@ -68,6 +68,17 @@ class IqnIls final : public Acceleration {
     cols_ = kept;
   }
 
+  void rescale(std::span<const double> factor) override {
+    if (Eigen::Index(factor.size()) != V_.rows()) return;  // size change drops history anyway
+    const Eigen::Map<const Eigen::VectorXd> f(factor.data(), Eigen::Index(factor.size()));
+    for (int j = 0; j < cols_; ++j) {
+      V_.col(j).array() *= f.array();
+      W_.col(j).array() *= f.array();
+    }
+    r_prev_.array() *= f.array();
+    h_prev_.array() *= f.array();
+  }
+
   std::string save() const override {
     std::string out;
     bytes::put<std::int64_t>(out, V_.rows());

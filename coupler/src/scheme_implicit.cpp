@@ -1,9 +1,9 @@
 // Implicit schemes: the window is repeated until converged.
 // serial-implicit: fixed point on second's data x_s -> first(x_s) -> second(.) = H(x_s).
 // parallel-implicit: fixed point on both, (x_s, x_f) -> (second(x_f), first(x_s)).
-// The accelerated vector is scaled per field by the RMS of the field's first output (so that,
-// e.g., positions and forces weigh alike in Aitken's and IQN-ILS's products); residuals for the
-// convergence criteria are unscaled, per field.
+// The accelerated vector is scaled per field by the RMS of the field's output at the window's
+// first iteration (so that, e.g., positions and forces weigh alike in Aitken's and IQN-ILS's
+// products; see update_scales); residuals for the convergence criteria are unscaled, per field.
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -107,6 +107,7 @@ class ImplicitScheme final : public CouplingScheme {
       if (!layout_ok) {  // a point set changed: start the iteration afresh from the new data
         acceleration_ = make_acceleration(settings_.acceleration);
         scales_.clear();
+        largest_rms_.clear();
         in_second_ = out_second_;
         if (!serial_) in_first_ = out_first_;
         continue;
@@ -119,12 +120,14 @@ class ImplicitScheme final : public CouplingScheme {
     std::string out;
     bytes::put_string(out, acceleration_->save());
     bytes::put_vector(out, scales_);
+    bytes::put_vector(out, largest_rms_);
     return out;
   }
   void load_extra(const std::string& in) override {
     std::size_t off = 0;
     acceleration_->load(bytes::get_string(in, off));
     scales_ = bytes::get_vector<double>(in, off);
+    largest_rms_ = bytes::get_vector<double>(in, off);
   }
 
  private:
@@ -152,16 +155,11 @@ class ImplicitScheme final : public CouplingScheme {
       h_.assign(n, 0.0);
       next_.assign(n, 0.0);
     }
-    if (scales_.size() != nseg) {
-      scales_.assign(nseg, 1.0);
-      for_each_segment([&](std::size_t seg, std::size_t, const std::vector<double>&,
-                           const std::vector<double>& out) {
-        double s2 = 0.0;
-        for (double v : out) s2 += v * v;
-        const double rms = out.empty() ? 0.0 : std::sqrt(s2 / double(out.size()));
-        scales_[seg] = rms > 0.0 && std::isfinite(rms) ? rms : 1.0;
-      });
+    if (scales_.size() != nseg) {  // new point set: fresh scales
+      scales_.assign(nseg, 0.0);
+      largest_rms_.assign(nseg, 0.0);
     }
+    if (nseg > 0 && (iteration == 0 || scales_[0] == 0.0)) update_scales(n);
     for_each_segment([&](std::size_t seg, std::size_t off, const std::vector<double>& in,
                          const std::vector<double>& out) {
       const double inv = 1.0 / scales_[seg];
@@ -185,6 +183,29 @@ class ImplicitScheme final : public CouplingScheme {
     };
     scatter(in_second_);
     if (!serial_) scatter(in_first_);
+  }
+
+  // Per-field scale: the largest RMS of the field's output at a window's first iteration so
+  // far (an oscillating field keeps its amplitude as scale instead of dominating the least
+  // squares near a zero crossing; a field that starts at zero, e.g. a velocity at rest, gets a
+  // scale once it moves), 1 while the field has always been zero. When a scale grows, the
+  // acceleration's stored history is rescaled so that old and new columns agree.
+  void update_scales(std::size_t n) {
+    bool changed = false;
+    if (factor_.size() != n) factor_.assign(n, 1.0);
+    for_each_segment([&](std::size_t seg, std::size_t off, const std::vector<double>&,
+                         const std::vector<double>& out) {
+      double s2 = 0.0;
+      for (double v : out) s2 += v * v;
+      const double rms = out.empty() ? 0.0 : std::sqrt(s2 / double(out.size()));
+      if (std::isfinite(rms)) largest_rms_[seg] = std::max(largest_rms_[seg], rms);
+      const double scale = largest_rms_[seg] > 0.0 ? largest_rms_[seg] : 1.0;
+      const double old = scales_[seg] > 0.0 ? scales_[seg] : scale;
+      for (std::size_t i = 0; i < out.size(); ++i) factor_[off + i] = old / scale;
+      changed = changed || old != scale;
+      scales_[seg] = scale;
+    });
+    if (changed) acceleration_->rescale(factor_);
   }
 
   void accept() {
@@ -224,7 +245,9 @@ class ImplicitScheme final : public CouplingScheme {
   InterfaceData in_first_, in_second_;    // inputs of the current iteration
   InterfaceData out_first_, out_second_;  // outputs of the current iteration
   std::vector<double> x_, h_, next_;      // scaled accelerated vectors
-  std::vector<double> scales_;            // per accelerated field
+  std::vector<double> scales_;            // per accelerated field (0 = not set yet)
+  std::vector<double> largest_rms_;       // per accelerated field, over the run
+  std::vector<double> factor_;            // per value: old scale / new scale
 };
 
 }  // namespace

@@ -35,6 +35,9 @@ class Acceleration {
                        std::span<double> next) = 0;
   // The window converged: keep what should be reused and start the next window afresh.
   virtual void window_done() = 0;
+  // The scheme changed its scaling between windows: value i of stored vectors is multiplied by
+  // factor[i] (old scale / new scale) so that kept history matches the new scaling.
+  virtual void rescale(std::span<const double> factor) { (void)factor; }
   // Columns currently held (iqn-ils; 0 otherwise), for tests and logs.
   virtual int columns() const { return 0; }
   // State for checkpoints, bitwise exact.

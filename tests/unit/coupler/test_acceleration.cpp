@@ -180,3 +180,32 @@ TEST(Acceleration, UnknownMethodIsUserError) {
   }
   EXPECT_THROW(make_acceleration(with("constant", 1.5)), fsi::UserError);
 }
+
+// rescale(): history kept in one scaling, rescaled, then used with inputs in the new scaling
+// gives the same update as if everything had been in the new scaling from the start (checked
+// with a uniform factor 2, for which the least-squares problem is scale invariant: the update
+// must simply double).
+TEST(Acceleration, IqnIlsRescaleKeepsHistoryConsistent) {
+  const Linear p = make_problem({-3.0, 2.0, 0.4}, 6);
+  AccelerationSettings s = with("iqn-ils");
+  s.reuse_windows = 4;
+  auto a = make_acceleration(s);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3), h(3), next(3);
+  for (int k = 0; k < 2; ++k) {
+    h = p.A * x + p.b;
+    a->compute(k, cs(x), cs(h), ms(next));
+    x = next;
+  }
+  a->window_done();
+  auto b = make_acceleration(s);
+  b->load(a->save());
+  const std::vector<double> two(3, 2.0);
+  b->rescale(two);
+  h = p.A * x + p.b;
+  Eigen::VectorXd na(3), nb(3);
+  const Eigen::VectorXd x2 = 2.0 * x, h2 = 2.0 * h;
+  a->compute(0, cs(x), cs(h), ms(na));
+  b->compute(0, cs(x2), cs(h2), ms(nb));
+  ASSERT_GT(a->columns(), 0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(nb(i), 2.0 * na(i), 1e-12 * (1 + std::abs(na(i))));
+}
