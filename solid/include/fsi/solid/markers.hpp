@@ -1,0 +1,32 @@
+#pragma once
+// Surface markers for the fluid (DESIGN.md §2, §4): the owned particles that face the fluid.
+// A particle faces the fluid on each of its six lattice faces (±x, ±y, ±z) where the face
+// neighbour is missing or the bond to it is broken. Its marker carries
+//   normal n = Σ f / |Σ f| over the exposed outward face directions f (reference frame), and
+//   area   A = |Σ f| Δ_s² (3D; Δ_s t in 2D) — the vector area, so a uniform pressure p gives
+//            the exact force −p A n on a corner or edge particle (Σ of its exposed faces).
+// Particles whose exposed faces cancel (a one-particle-thin sheet) carry no net vector area
+// and are left out. Clamped and nomarker particles are never markers. The marker set is
+// recomputed when bonds broke since the last call (SolidModel::bonds_changed); positions and
+// velocities are refreshed on every call. Marker ids are the particles' global ids.
+#include <cstdint>
+#include <vector>
+
+namespace fsi::solid {
+
+class SolidModel;
+
+struct SurfaceMarkers {
+  std::vector<std::int32_t> particle;  // owned local index
+  std::vector<std::int64_t> id;        // global particle id (stable across windows)
+  std::vector<double> x, y, z;         // m
+  std::vector<double> vx, vy, vz;      // m/s
+  std::vector<double> nx, ny, nz;      // outward unit normal
+  std::vector<double> area;            // m^2
+  std::size_t size() const { return particle.size(); }
+};
+
+// Returns true when the marker set changed.
+bool update_markers(SolidModel& m, SurfaceMarkers& markers);
+
+}  // namespace fsi::solid
