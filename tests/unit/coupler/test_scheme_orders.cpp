@@ -69,11 +69,11 @@ TEST(SchemeOrder, ObservedOrders) {
 }
 
 // Sub-cycling: each participant takes exactly k substeps per window and iteration, and with a
-// weak coupling spring (k12 << k1, k2) the error is that of the monolithic trapezoid with the
+// weak coupling spring (k12 = 1e-3 << k1, k2) the error is that of the monolithic trapezoid with the
 // substep size (the partner's interpolation error is O(k12 dt^2), negligible here).
 TEST(SchemeOrder, SubcyclingStepsAndError) {
   auto p = params();
-  p.k12 = 0.01;
+  p.k12 = 0.001;
   const int n = 40;
   const int k = 4;
   const auto sub = run_oscillator(p, "serial-implicit", implicit_settings("iqn-ils"), kT, n, k, k);
@@ -91,7 +91,7 @@ TEST(SchemeOrder, SubcyclingStepsAndError) {
   const double err_coarse = std::abs(mono_coarse.x[0] - e.x[0]);
   std::printf("sub-cycling k=%d: error %.3e, monolithic dt/k %.3e, monolithic dt %.3e\n", k,
               err_sub, err_fine, err_coarse);
-  EXPECT_NEAR(err_sub, err_fine, 0.1 * err_fine);
+  EXPECT_NEAR(err_sub, err_fine, 0.05 * err_fine);  // measured: 1 % apart
   EXPECT_LT(err_sub, err_coarse / (0.5 * k * k));
   // Order 2 in the window size is kept with sub-cycling (strong coupling again).
   p = params();
