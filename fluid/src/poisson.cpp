@@ -136,20 +136,20 @@ struct PoissonSolver::Impl {
     line.assign(std::size_t(ntri), 0.0);
   }
 
-  // Zero the boundary-face entries (global index n-1) of face Dirichlet-Dirichlet axes.
+  // Calls set(i, j, k) on the boundary-face entries (global index n-1) of face
+  // Dirichlet-Dirichlet axes in the home pencil: one plane per such axis.
   template <class Set>
   void for_excluded(Set&& set) const {
     const Extent& e = dec.home();
     for (int a : face_dd_axes) {
       const int last = dec.cells()[std::size_t(a)] - 1;
       if (e.lo[std::size_t(a)] + e.n[std::size_t(a)] - 1 != last) continue;
-      const int il = last - e.lo[std::size_t(a)];
-      for (int k = 0; k < e.n[2]; ++k)
-        for (int j = 0; j < e.n[1]; ++j)
-          for (int i = 0; i < e.n[0]; ++i) {
-            const Int3 idx{i, j, k};
-            if (idx[std::size_t(a)] == il) set(i, j, k);
-          }
+      Int3 hi = e.n, lo{0, 0, 0};
+      lo[std::size_t(a)] = last - e.lo[std::size_t(a)];
+      hi[std::size_t(a)] = lo[std::size_t(a)] + 1;
+      for (int k = lo[2]; k < hi[2]; ++k)
+        for (int j = lo[1]; j < hi[1]; ++j)
+          for (int i = lo[0]; i < hi[0]; ++i) set(i, j, k);
     }
   }
 
@@ -183,7 +183,7 @@ struct PoissonSolver::Impl {
                      p2 + o * std::size_t(ntri) * inner, inner, pivot);
       if (singular && has_zero_line) {
         for (int j = 0; j < rows.size(); ++j) p2[std::size_t(j) * inner] = line[std::size_t(j)];
-        solve_singular_line(rows, b, p2, inner, line);
+        solve_singular_line(rows, b, p2, inner, line, pivot);
       }
     }
     t12.backward(p2, p1);

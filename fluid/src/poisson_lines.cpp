@@ -72,34 +72,29 @@ void thomas_lines(const TridiagonalRows& rows, double alpha, double beta,
 }
 
 void solve_singular_line(const TridiagonalRows& rows, double beta, double* x, std::size_t inner,
-                         std::span<double> line) {
-  const int m = rows.size();
+                         std::span<double> line, std::span<double> pivot) {
+  const std::size_t m = std::size_t(rows.size());
   double mean = 0.0;
-  for (int j = 0; j < m; ++j) mean += x[std::size_t(j) * inner];
-  mean /= m;
+  for (std::size_t j = 0; j < m; ++j) mean += x[j * inner];
+  mean /= double(m);
   // Compatibility: the left null vector of the Neumann-Neumann rows is constant.
-  for (int j = 0; j < m; ++j) line[std::size_t(j)] = x[std::size_t(j) * inner] - mean;
+  for (std::size_t j = 0; j < m; ++j) line[j] = x[j * inner] - mean;
   // Pin phi_{m-1} = 0 and drop the last (dependent) equation: Thomas on rows 0..m-2.
-  std::vector<double>::size_type mm = std::size_t(m - 1);
-  if (mm > 0) {
-    // In-place Thomas on `line` with a local pivot recurrence (m is small: a single line).
-    double c_prev = 0.0;
-    for (std::size_t j = 0; j < mm; ++j) {
-      const double a = j == 0 ? 0.0 : beta * rows.sub[j];
-      const double inv = 1.0 / (beta * rows.diag[j] - a * c_prev);
-      const double c = j + 1 < mm ? beta * rows.sup[j] * inv : 0.0;
-      line[j] = (line[j] - (j == 0 ? 0.0 : a * line[j - 1])) * inv;
-      // store pivot in the x slot (overwritten below) to avoid scratch
-      x[j * inner] = c;
-      c_prev = c;
-    }
-    for (std::size_t j = mm - 1; j-- > 0;) line[j] -= x[j * inner] * line[j + 1];
+  const std::size_t mm = m - 1;
+  double c_prev = 0.0;
+  for (std::size_t j = 0; j < mm; ++j) {
+    const double a = j == 0 ? 0.0 : beta * rows.sub[j];
+    const double inv = 1.0 / (beta * rows.diag[j] - a * c_prev);
+    pivot[j] = j + 1 < mm ? beta * rows.sup[j] * inv : 0.0;
+    line[j] = (line[j] - (j == 0 ? 0.0 : a * line[j - 1])) * inv;
+    c_prev = pivot[j];
   }
+  for (std::size_t j = mm; j-- > 1;) line[j - 1] -= pivot[j - 1] * line[j];
   line[mm] = 0.0;
   mean = 0.0;
-  for (int j = 0; j < m; ++j) mean += line[std::size_t(j)];
-  mean /= m;
-  for (int j = 0; j < m; ++j) x[std::size_t(j) * inner] = line[std::size_t(j)] - mean;
+  for (std::size_t j = 0; j < m; ++j) mean += line[j];
+  mean /= double(m);
+  for (std::size_t j = 0; j < m; ++j) x[j * inner] = line[j] - mean;
 }
 
 }  // namespace fsi::fluid

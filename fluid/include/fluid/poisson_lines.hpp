@@ -30,8 +30,8 @@ void thomas_lines(const TridiagonalRows& rows, double alpha, double beta,
 
 // The singular zero mode (alpha = 0, shift = 0, Neumann-Neumann rows): removes the mean of
 // the right-hand side, pins the last unknown, solves, and returns the zero-mean solution.
-// `x` strided by `inner`; `line` scratch of rows.size() doubles.
+// `x` strided by `inner`; `line` and `pivot` scratch of at least rows.size() doubles.
 void solve_singular_line(const TridiagonalRows& rows, double beta, double* x, std::size_t inner,
-                         std::span<double> line);
+                         std::span<double> line, std::span<double> pivot);
 
 }  // namespace fsi::fluid
