@@ -26,7 +26,7 @@ function(solid_verify name)  # name [NP n] [LABELS ...] [TIMEOUT s] [ARGS ...]
                        ENVIRONMENT "${solid_mpi_env}")
 endfunction()
 
-foreach(case energy wave static fracture_energy)
+foreach(case energy wave static fracture_energy notch)
   add_executable(verify_solid_${case} verify_${case}.cpp)
   target_link_libraries(verify_solid_${case} PRIVATE fsi_solid)
 endforeach()
@@ -42,3 +42,4 @@ solid_verify(wave TEST solid_wave_sweep_nocorr LABELS slow TIMEOUT 3000
 solid_verify(static TIMEOUT 180)
 solid_verify(fracture_energy TIMEOUT 60)
 solid_verify(fracture_energy TEST solid_fracture_energy_np3 NP 3 TIMEOUT 60)
+solid_verify(notch TIMEOUT 120)
