@@ -1,8 +1,8 @@
 // Pencil decomposition: block sizes, default axis order, Cartesian and sub-communicators.
 #include "fluid/decomposition.hpp"
 
+#include <cstdlib>
 #include <string>
-#include <utility>
 
 #include "fsi/error.hpp"
 
@@ -21,12 +21,15 @@ std::vector<int> block_offsets(int n, int p) {
   return offsets;
 }
 
-Int3 default_axis_order(const std::array<bool, 3>& periodic) {
+Int3 default_axis_order(const std::array<bool, 3>& periodic, const Int3& cells) {
   int tri = 1;
   if (periodic[1]) {
     if (!periodic[0]) tri = 0;
     else if (!periodic[2]) tri = 2;
   }
+  // A single-cell axis (a 2D run) goes last: stages 0 and 1 never split it over P1.
+  for (int a = 2; a >= 0; --a)
+    if (cells[std::size_t(a)] == 1) tri = a;
   Int3 order{};
   int s = 0;
   for (int a = 0; a < 3; ++a)
@@ -43,7 +46,7 @@ const char* axis_name(int a) { return a == 0 ? "x" : (a == 1 ? "y" : "z"); }
 
 Decomposition::Decomposition(MPI_Comm comm, const Options& options)
     : cells_(options.cells), periodic_(options.periodic), order_(options.order) {
-  if (order_[0] < 0) order_ = default_axis_order(periodic_);
+  if (order_[0] < 0) order_ = default_axis_order(periodic_, cells_);
   {
     std::array<bool, 3> seen{};
     for (int a : order_) {
@@ -59,12 +62,30 @@ Decomposition::Decomposition(MPI_Comm comm, const Options& options)
     throw UserError("fluid decomposition: dims " + std::to_string(dims[0]) + " x " +
                     std::to_string(dims[1]) + " do not multiply to the " + std::to_string(nranks) +
                     " ranks; set them so that P1*P2 = ranks, or 0 to choose automatically");
-  const bool automatic = dims[0] == 0 && dims[1] == 0;
-  MPI_Dims_create(nranks, 2, dims);
-  // MPI_Dims_create gives P1 >= P2; the larger factor on P2 is faster here (the 1 <-> 2
-  // transpose moves whole x rows: measured 0.12 ms vs 0.26 ms per 128x64x64 transpose on 2
-  // ranks, 1 x 2 vs 2 x 1).
-  if (automatic && dims[0] > dims[1]) std::swap(dims[0], dims[1]);
+  // P1 splits order[0] and order[1], P2 splits order[1] and order[2] (in some stage each).
+  auto fits = [&](int p1, int p2) {
+    const auto n = [&](int s) { return cells_[std::size_t(order_[std::size_t(s)])]; };
+    return n(0) >= p1 && n(1) >= p1 && n(1) >= p2 && n(2) >= p2;
+  };
+  if (dims[0] == 0 && dims[1] == 0) {
+    // Most balanced factor pair that fits, the larger factor on P2: the 1 <-> 2 transpose
+    // moves whole x rows and is the faster one (0.12 ms vs 0.26 ms per 128x64x64 transpose on
+    // 2 ranks, 1 x 2 vs 2 x 1). Falls back to P1 > P2 when only that fits (2D runs).
+    int best1 = 0;
+    for (int p1 = 1; p1 <= nranks; ++p1) {
+      if (nranks % p1 != 0) continue;
+      const int p2 = nranks / p1;
+      const bool better =
+          best1 == 0 || (std::abs(p1 - p2) < std::abs(best1 - nranks / best1)) ||
+          (std::abs(p1 - p2) == std::abs(best1 - nranks / best1) && p1 < best1);
+      if (fits(p1, p2) && better) best1 = p1;
+    }
+    if (best1 == 0) best1 = 1;  // nothing fits: reported below
+    dims[0] = best1;
+    dims[1] = nranks / best1;
+  } else {
+    MPI_Dims_create(nranks, 2, dims);
+  }
   dims_ = {dims[0], dims[1]};
   // P1 splits order[1] (stage 0) and order[0] (stages 1, 2); P2 splits order[2] and order[1].
   auto need = [&](int axis, int p) {

@@ -32,15 +32,16 @@ std::vector<int> block_sizes(int n, int p);
 std::vector<int> block_offsets(int n, int p);
 
 // Default axis order for the FFT solver: the tridiagonal axis a2 is y if y is not periodic,
-// else x, else z, else y (all periodic); a0 is the first remaining axis in x, y, z.
-Int3 default_axis_order(const std::array<bool, 3>& periodic);
+// else x, else z, else y (all periodic); a single-cell axis (2D run) is a2 instead, so any
+// P1 x 1 layout works. a0 is the first remaining axis in x, y, z.
+Int3 default_axis_order(const std::array<bool, 3>& periodic, const Int3& cells = {0, 0, 0});
 
 class Decomposition {
  public:
   struct Options {
     Int3 cells{};                     // global cells per axis
     std::array<bool, 3> periodic{};   // per axis
-    std::array<int, 2> dims{0, 0};    // P1, P2; {0, 0} = MPI_Dims_create with P1 <= P2
+    std::array<int, 2> dims{0, 0};    // P1, P2; {0, 0} = most balanced pair that fits, P1 <= P2
     Int3 order{-1, -1, -1};           // {-1,..} = default_axis_order(periodic)
   };
 

@@ -29,11 +29,22 @@ TEST(Decomposition, StagesTileTheGrid) {
   }
 }
 
+// A 2D grid (one cell in z) still decomposes over all ranks: P1 = ranks, P2 = 1.
+TEST(Decomposition, SingleCellAxisGetsNoRanks) {
+  Decomposition::Options o;
+  o.cells = {16, 12, 1};
+  o.periodic = {true, false, true};
+  Decomposition d(MPI_COMM_WORLD, o);
+  EXPECT_EQ(d.dims()[1], 1);
+  EXPECT_EQ(d.pencil(0).n[2], 1);
+}
+
 TEST(Decomposition, DefaultOrderPicksAWallAxisForLines) {
   EXPECT_EQ(default_axis_order({true, false, true}), (Int3{0, 2, 1}));
   EXPECT_EQ(default_axis_order({false, true, true}), (Int3{1, 2, 0}));
   EXPECT_EQ(default_axis_order({true, true, false}), (Int3{0, 1, 2}));
   EXPECT_EQ(default_axis_order({true, true, true}), (Int3{0, 2, 1}));
+  EXPECT_EQ(default_axis_order({true, false, true}, {64, 32, 1}), (Int3{0, 1, 2}));
   EXPECT_EQ(block_sizes(10, 3), (std::vector<int>{4, 3, 3}));
   EXPECT_EQ(block_offsets(10, 3), (std::vector<int>{0, 4, 7}));
 }

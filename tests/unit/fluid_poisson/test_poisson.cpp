@@ -150,9 +150,9 @@ double relative_residual(const GlobalGrid& g, std::vector<double> f, double alph
   return num / den;
 }
 
-void check_residuals(const std::array<AxisBc, 3>& bc) {
+void check_residuals(const std::array<AxisBc, 3>& bc, const std::array<int, 3>& n = {12, 10, 8}) {
   GlobalGrid g;
-  g.n = {12, 10, 8};
+  g.n = n;
   g.bc = bc;
   const double dx = 0.1;
   const std::vector<double> f = random_rhs(g);
@@ -184,6 +184,18 @@ TEST(PoissonResidual, FaceLocatedUnknownOnEachAxis) {
         check_residuals(bc);
       }
   worst().print_residual("cell and face pairs");
+}
+
+// 2D runs: a single cell along z (periodic or Neumann), every pair in x and y.
+TEST(PoissonResidual, SingleCellAxis) {
+  for (const auto& bx : kCellPairs)
+    for (const auto& by : kCellPairs) {
+      check_residuals({bx, by, kCellPairs[0]}, {12, 10, 1});
+      check_residuals({bx, by, kCellPairs[1]}, {12, 10, 1});
+    }
+  check_residuals({kFacePairs[2], kCellPairs[2], kCellPairs[0]}, {12, 10, 1});
+  check_residuals({kCellPairs[3], kFacePairs[1], kCellPairs[0]}, {12, 10, 1});
+  worst().print_residual("single-cell z");
 }
 
 // Manufactured eigenfunction per axis (satisfies the pair's continuous BC on [0, 1]).
