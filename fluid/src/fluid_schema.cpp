@@ -64,6 +64,10 @@ const fsi::config::Schema& fluid_schema() {
            {"inflow_profile", Type::String, "\"poiseuille\"", "",
             "Inflow profile: parabolic across wall-bounded directions, or uniform; bulk = "
             "fluid.bulk_velocity.", {}, {}, {"poiseuille", "uniform"}},
+           {"outflow_flux_correction", Type::Bool, "false", "",
+            "Before the projection, shift the outflow velocity so outflux = influx. Not needed for "
+            "mass conservation (p = 0 on the outflow face); it leaves the outlet pressure level "
+            "free, so steady states then depend on dt."},
            {"outflow", Type::String, "\"zero-gradient\"", "", "Outflow velocity condition (p = 0 on the face).",
             {}, {}, {"zero-gradient", "convective"}},
        }},

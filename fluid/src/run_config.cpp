@@ -82,6 +82,7 @@ RunConfig read_run_config(const fsi::config::Scene& scene) {
     fb.bulk_velocity = c.settings.bulk_velocity;
     fb.outflow = outflow;
   }
+  c.bc.outflow_flux_correction = b.boolean("outflow_flux_correction");
   c.bc.check();
   if (c.bc.has_inflow() && !c.bc.has_outflow())
     b.fail("x_hi", "an inflow needs an outflow face somewhere (mass must leave the box)");

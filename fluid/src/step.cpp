@@ -132,7 +132,8 @@ double Stepper::constrain_fluxes(Velocity& vel, int r, double dt) {
     shift = flow_rate_->apply(vel[f], a, comm_, unit);
     bounds_.velocity(vel);
   }
-  if (bounds_.conditions().has_outflow()) correct_outflow_flux(vel, bounds_.conditions(), grid_, comm_);
+  if (bounds_.conditions().outflow_flux_correction && bounds_.conditions().has_outflow())
+    correct_outflow_flux(vel, bounds_.conditions(), grid_, comm_);
   return shift;
 }
 

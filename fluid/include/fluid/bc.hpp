@@ -26,6 +26,11 @@ struct FaceBc {
 
 struct BoundaryConditions {
   std::array<FaceBc, 6> face{};
+  // Shift the outflow faces' normal velocity after the predictor so that the outflux equals the
+  // influx before the projection. With p = 0 on the outflow face the projection alone conserves
+  // mass to round-off; the shift also frees the outlet pressure level, so the steady state then
+  // depends on Δt and on explicit vs implicit diffusion (measured: 0.5% in the pressure drop).
+  bool outflow_flux_correction = false;
   const FaceBc& at(int d, int side) const { return face[2 * d + side]; }
   bool periodic(int d) const { return face[2 * d].kind == BcKind::Periodic; }
   bool has_outflow() const;

@@ -31,6 +31,8 @@ int divergence_free(const Context& ctx) {
       {"inflow_outflow_walls_y", {"inflow", "outflow", "wall", "wall", "periodic", "periodic"}, {}},
       {"inflow_outflow_convective", {"inflow", "outflow", "wall", "wall", "periodic", "periodic"},
        {"fluid.bc.outflow=\"convective\""}},
+      {"inflow_outflow_flux_correction", {"inflow", "outflow", "wall", "wall", "periodic", "periodic"},
+       {"fluid.bc.outflow_flux_correction=true"}},
       {"inflow_outflow_uniform_free_slip",
        {"inflow", "outflow", "free-slip", "free-slip", "wall", "wall"},
        {"fluid.bc.inflow_profile=\"uniform\""}},
