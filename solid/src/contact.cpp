@@ -112,7 +112,8 @@ bool contact_needs_rebuild(const SolidModel& m) {
 }
 
 void add_contact_forces(SolidModel& m) {
-  const ContactList& c = m.contact;
+  ContactList& c = m.contact;
+  std::int64_t active = 0;
   const double kV = contact_stiffness(m) * m.volume / m.material.horizon;
   const float* w = m.bonds.w.data();
   for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
@@ -125,6 +126,7 @@ void add_contact_forces(SolidModel& m) {
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
       const double gap = c.distance[k] - r;
       if (gap <= 0.0) continue;
+      ++active;
       const double f = kV * gap / std::max(r, 1e-300);
       ax += f * dx;
       ay += f * dy;
@@ -134,6 +136,7 @@ void add_contact_forces(SolidModel& m) {
     m.fy[i] += ay;
     m.fz[i] += az;
   }
+  c.active += active;
   if (m.params.walls.empty()) return;
   const double reach = 0.5 * m.params.spacing;
   for (const auto& wall : m.params.walls)

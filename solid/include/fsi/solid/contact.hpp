@@ -30,6 +30,7 @@ struct ContactList {
   std::vector<std::int32_t> cell_head, cell_next;  // scratch for the cell list
   std::vector<double> gx, gy, gz;                  // all-gathered positions (several ranks)
   std::int64_t builds = 0;
+  std::int64_t active = 0;  // pair contacts that pushed (cumulative over force evaluations)
 };
 
 // Contact stiffness factor k (N/m^6), see above.
