@@ -1,8 +1,9 @@
 // Time per FFT Poisson solve on a channel grid (walls in y): prints
 //   fluid_poisson_ms_per_solve<suffix>: <median> ms, fluid_poisson_ns_per_cell<suffix> (median)
 //   and fluid_poisson_min_ms_per_solve<suffix> (fastest solve).
-// Usage: fluid_poisson_bench [nx ny nz] [solves] [suffix] [bc]   bc = channel | inout
-// (channel: x, z periodic; inout: x Neumann-Dirichlet as with inflow/outflow, z periodic).
+// Usage: fluid_poisson_bench [nx ny nz] [solves] [suffix] [bc]   bc = channel | inout | helmholtz_v
+// (channel: x, z periodic; inout: x Neumann-Dirichlet as with inflow/outflow, z periodic;
+// helmholtz_v: (1 - a L) v = f for the wall-normal velocity, face Dirichlet pair in y).
 #include <mpi.h>
 
 #include <algorithm>
@@ -29,13 +30,20 @@ void run(int argc, char** argv) {
   const AxisBc periodic{Bc::Periodic, Bc::Periodic, Location::Cell};
   const AxisBc walls{Bc::Neumann, Bc::Neumann, Location::Cell};
   const AxisBc inout{Bc::Neumann, Bc::Dirichlet, Location::Cell};
-  const std::array<AxisBc, 3> bc{kind == "inout" ? inout : periodic, walls, periodic};
+  const AxisBc wall_normal{Bc::Dirichlet, Bc::Dirichlet, Location::Face};
+  const bool helmholtz = kind == "helmholtz_v";
+  const std::array<AxisBc, 3> bc{kind == "inout" ? inout : periodic, helmholtz ? wall_normal : walls,
+                                 periodic};
+  const double spacing = 1.0 / cells[1];
+  // Helmholtz: a = nu gamma dt / 2 with the seed's nu = 1e-3 m²/s and dt 25x the viscous limit.
+  const double alpha = helmholtz ? 1.0 : 0.0;
+  const double beta = helmholtz ? -0.5 * 25.0 * (1.65 / 12.0) * spacing * spacing : 1.0;
   Decomposition::Options o;
   o.cells = cells;
   o.periodic = {kind != "inout", false, true};
   Decomposition dec(MPI_COMM_WORLD, o);
   const double t_plan0 = MPI_Wtime();
-  PoissonSolver solver(dec, bc, 1.0 / cells[1], FFTW_MEASURE);
+  PoissonSolver solver(dec, bc, spacing, FFTW_MEASURE);
   const double t_plan = MPI_Wtime() - t_plan0;
   std::vector<double> f(dec.home().size());
   std::vector<double> work(f.size());
@@ -45,7 +53,7 @@ void run(int argc, char** argv) {
     std::copy(f.begin(), f.end(), work.begin());
     MPI_Barrier(MPI_COMM_WORLD);
     const double t0 = MPI_Wtime();
-    solver.solve(work, 0.0, 1.0);
+    solver.solve(work, alpha, beta);
     MPI_Barrier(MPI_COMM_WORLD);
     if (s >= 3) times.push_back(MPI_Wtime() - t0);  // the first solves warm caches and MPI
   }
@@ -56,10 +64,11 @@ void run(int argc, char** argv) {
     std::printf("# %s %dx%dx%d on %d ranks (%d x %d), %d solves, plan %.2f s, min %.3f ms\n",
                 kind.c_str(), cells[0], cells[1], cells[2], dec.size(), dec.dims()[0],
                 dec.dims()[1], solves, t_plan, times.front() * 1e3);
-    std::printf("fluid_poisson_ms_per_solve%s: %.3f ms\n", suffix.c_str(), median * 1e3);
-    std::printf("fluid_poisson_ns_per_cell%s: %.2f ns\n", suffix.c_str(), median * 1e9 / cells_total);
+    const char* name = helmholtz ? "fluid_helmholtz" : "fluid_poisson";
+    std::printf("%s_ms_per_solve%s: %.3f ms\n", name, suffix.c_str(), median * 1e3);
+    std::printf("%s_ns_per_cell%s: %.2f ns\n", name, suffix.c_str(), median * 1e9 / cells_total);
     // The fastest solve: the least disturbed by other processes on a shared machine.
-    std::printf("fluid_poisson_min_ms_per_solve%s: %.3f ms\n", suffix.c_str(), times.front() * 1e3);
+    std::printf("%s_min_ms_per_solve%s: %.3f ms\n", name, suffix.c_str(), times.front() * 1e3);
   }
 }
 
