@@ -106,10 +106,13 @@ def run_logged(cmds, log, env):
                 for p in procs:
                     if p.poll() is None:
                         os.killpg(p.pid, signal.SIGKILL)
-        for p in procs:
+        for c, p in zip(cmds, procs):
             p.wait()
             if p.returncode and not first_fail:
                 first_fail = p.returncode
+            if p.returncode:
+                print(f"fsi run: '{os.path.basename(c[c.index('-np') + 2])} ...' exited with status {p.returncode}"
+                      f" (see {log})", file=sys.stderr)
     return first_fail
 
 

@@ -19,8 +19,17 @@ sets = ["run.end_time=1e5", "coupling.window=0.1", "run.peer_timeout=3", "output
 
 
 def pids_of(program, out_dir):
-    ps = subprocess.run(["pgrep", "-f", f"{program} .*{out_dir}"], capture_output=True, text=True).stdout.split()
-    return [int(p) for p in ps]
+    """Processes running a program of ours (by executable, not mpirun's command line) for out_dir."""
+    ps = subprocess.run(["pgrep", "-f", f"{program}.*{out_dir}"], capture_output=True, text=True).stdout.split()
+    found = []
+    for p in map(int, ps):
+        try:
+            exe = os.path.basename(os.readlink(f"/proc/{p}/exe"))
+        except OSError:
+            continue
+        if exe.startswith(program):
+            found.append(p)
+    return found
 
 
 for launch in ("mpmd", "separate"):
@@ -39,7 +48,7 @@ for launch in ("mpmd", "separate"):
         else:
             targets = [p for p in pids_of("fsi-oscillator", out)
                        if f"--name {victim}" in open(f"/proc/{p}/cmdline").read().replace("\0", " ")]
-        rep.check(f"{name}_victim_found", len(targets), 1, 0, "at_least")
+        rep.check(f"{name}_victim_found", len(targets), 1, 0, "equal")
         t_kill = time.time()
         for p in targets:
             os.kill(p, signal.SIGKILL)
