@@ -32,8 +32,8 @@ void run(int argc, char** argv) {
   const AxisBc inout{Bc::Neumann, Bc::Dirichlet, Location::Cell};
   const AxisBc wall_normal{Bc::Dirichlet, Bc::Dirichlet, Location::Face};
   const bool helmholtz = kind == "helmholtz_v";
-  const std::array<AxisBc, 3> bc{kind == "inout" ? inout : periodic, helmholtz ? wall_normal : walls,
-                                 periodic};
+  const std::array<AxisBc, 3> bc{kind == "inout" ? inout : periodic,
+                                 helmholtz ? wall_normal : walls, periodic};
   const double spacing = 1.0 / cells[1];
   // Helmholtz: a = nu gamma dt / 2 with the seed's nu = 1e-3 m²/s and dt 25x the viscous limit.
   const double alpha = helmholtz ? 1.0 : 0.0;

@@ -17,15 +17,18 @@ std::vector<int> block_sizes(int n, int p) {
 std::vector<int> block_offsets(int n, int p) {
   std::vector<int> sizes = block_sizes(n, p);
   std::vector<int> offsets(std::size_t(p), 0);
-  for (int r = 1; r < p; ++r) offsets[std::size_t(r)] = offsets[std::size_t(r - 1)] + sizes[std::size_t(r - 1)];
+  for (int r = 1; r < p; ++r)
+    offsets[std::size_t(r)] = offsets[std::size_t(r - 1)] + sizes[std::size_t(r - 1)];
   return offsets;
 }
 
 Int3 default_axis_order(const std::array<bool, 3>& periodic, const Int3& cells) {
   int tri = 1;
   if (periodic[1]) {
-    if (!periodic[0]) tri = 0;
-    else if (!periodic[2]) tri = 2;
+    if (!periodic[0])
+      tri = 0;
+    else if (!periodic[2])
+      tri = 2;
   }
   // A single-cell axis (a 2D run) goes last: stages 0 and 1 never split it over P1.
   for (int a = 2; a >= 0; --a)
@@ -75,9 +78,8 @@ Decomposition::Decomposition(MPI_Comm comm, const Options& options)
     for (int p1 = 1; p1 <= nranks; ++p1) {
       if (nranks % p1 != 0) continue;
       const int p2 = nranks / p1;
-      const bool better =
-          best1 == 0 || (std::abs(p1 - p2) < std::abs(best1 - nranks / best1)) ||
-          (std::abs(p1 - p2) == std::abs(best1 - nranks / best1) && p1 < best1);
+      const bool better = best1 == 0 || (std::abs(p1 - p2) < std::abs(best1 - nranks / best1)) ||
+                          (std::abs(p1 - p2) == std::abs(best1 - nranks / best1) && p1 < best1);
       if (fits(p1, p2) && better) best1 = p1;
     }
     if (best1 == 0) best1 = 1;  // nothing fits: reported below
@@ -90,9 +92,10 @@ Decomposition::Decomposition(MPI_Comm comm, const Options& options)
   // P1 splits order[1] (stage 0) and order[0] (stages 1, 2); P2 splits order[2] and order[1].
   auto need = [&](int axis, int p) {
     if (cells_[std::size_t(axis)] < p)
-      throw UserError(std::string("fluid decomposition: ") + std::to_string(cells_[std::size_t(axis)]) +
-                      " cells along " + axis_name(axis) + " cannot be split over " +
-                      std::to_string(p) + " ranks; use fewer ranks or another dims choice");
+      throw UserError(std::string("fluid decomposition: ") +
+                      std::to_string(cells_[std::size_t(axis)]) + " cells along " +
+                      axis_name(axis) + " cannot be split over " + std::to_string(p) +
+                      " ranks; use fewer ranks or another dims choice");
   };
   need(order_[0], dims_[0]);
   need(order_[1], dims_[0]);

@@ -57,14 +57,14 @@ struct PoissonSolver::Impl {
   double* p1 = nullptr;
   double* p2 = nullptr;
   Plan fwd0, bwd0, fwd1, bwd1, fwd2, bwd2;
-  std::size_t inner = 1, outer = 1;   // stage-2 line layout around a2
+  std::size_t inner = 1, outer = 1;  // stage-2 line layout around a2
   int ntri = 0;
-  std::vector<double> lam_sum;         // (lambda_a0 + lambda_a1) Δ² per stage-2 line
-  std::vector<double> lam_tri;         // lambda_a2 Δ² per a2 mode (periodic a2)
+  std::vector<double> lam_sum;  // (lambda_a0 + lambda_a1) Δ² per stage-2 line
+  std::vector<double> lam_tri;  // lambda_a2 Δ² per a2 mode (periodic a2)
   std::vector<double> pivot;
   std::vector<double> line;
-  bool has_zero_line = false;          // this rank holds the (0, 0) mode of a0, a1
-  bool zero_mode_candidate = false;    // every axis Periodic or cell Neumann-Neumann
+  bool has_zero_line = false;        // this rank holds the (0, 0) mode of a0, a1
+  bool zero_mode_candidate = false;  // every axis Periodic or cell Neumann-Neumann
   std::vector<int> face_dd_axes;
 
   Impl(const Decomposition& d, const std::array<AxisBc, 3>& bc, double spacing, unsigned flags)
@@ -73,8 +73,9 @@ struct PoissonSolver::Impl {
       spec[std::size_t(a)] = axis_spectrum(d.cells()[std::size_t(a)], bc[std::size_t(a)]);
       const bool p = bc[std::size_t(a)].lower == Bc::Periodic;
       if (p != d.periodic()[std::size_t(a)])
-        throw UserError("fluid Poisson: boundary conditions disagree with the decomposition's "
-                        "periodic flags");
+        throw UserError(
+            "fluid Poisson: boundary conditions disagree with the decomposition's "
+            "periodic flags");
       if (bc[std::size_t(a)].location == Location::Face && !p &&
           bc[std::size_t(a)].upper == Bc::Dirichlet)
         face_dd_axes.push_back(a);
@@ -123,15 +124,16 @@ struct PoissonSolver::Impl {
         for (int i = 0; i < e2.n[0]; ++i) {
           const Int3 idx{i, j, k};
           if (idx[std::size_t(a2)] != 0) continue;
-          const std::size_t lin = std::size_t(i) * st[0] + std::size_t(j) * st[1] +
-                                  std::size_t(k) * st[2];
+          const std::size_t lin =
+              std::size_t(i) * st[0] + std::size_t(j) * st[1] + std::size_t(k) * st[2];
           // lin = o * ntri * inner + p with the a2 index 0.
           const std::size_t o = lin / (std::size_t(ntri) * inner), p = lin % inner;
           lam_sum[o * inner + p] =
               s0.lambda[std::size_t(e2.lo[std::size_t(a0)] + idx[std::size_t(a0)])] +
               s1.lambda[std::size_t(e2.lo[std::size_t(a1)] + idx[std::size_t(a1)])];
         }
-    has_zero_line = zero_mode_candidate && e2.lo[std::size_t(a0)] == 0 && e2.lo[std::size_t(a1)] == 0;
+    has_zero_line =
+        zero_mode_candidate && e2.lo[std::size_t(a0)] == 0 && e2.lo[std::size_t(a1)] == 0;
     if (!tri_periodic) pivot.assign(std::size_t(rows.size()) * inner, 0.0);
     line.assign(std::size_t(ntri), 0.0);
   }
@@ -236,7 +238,8 @@ void PoissonSolver::solve(double* interior, std::size_t sy_f, std::size_t sz_f, 
       const double* src = b + (std::size_t(k) * ny + j) * nx;
       std::memcpy(dst, src, std::size_t(nx) * sizeof(double));
     }
-  s.for_excluded([&](int i, int j, int k) { interior[std::size_t(i) + sy_f * j + sz_f * k] = 0.0; });
+  s.for_excluded(
+      [&](int i, int j, int k) { interior[std::size_t(i) + sy_f * j + sz_f * k] = 0.0; });
 }
 
 }  // namespace fsi::fluid

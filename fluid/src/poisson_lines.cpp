@@ -12,8 +12,9 @@ TridiagonalRows tridiagonal_rows(int n, const AxisBc& bc) {
   int m = n;
   if (bc.location == Location::Face) {
     if (bc.lower != Bc::Dirichlet)
-      throw UserError("fluid Poisson: a face-located unknown with a Neumann low side is not "
-                      "supported; use Dirichlet-Dirichlet or Dirichlet-Neumann");
+      throw UserError(
+          "fluid Poisson: a face-located unknown with a Neumann low side is not "
+          "supported; use Dirichlet-Dirichlet or Dirichlet-Neumann");
     if (bc.upper == Bc::Dirichlet) m = n - 1;
   }
   if (m < 1) throw UserError("fluid Poisson: too few cells along a wall-bounded axis");

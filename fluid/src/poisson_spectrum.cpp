@@ -11,8 +11,9 @@ namespace fsi::fluid {
 AxisSpectrum axis_spectrum(int n, const AxisBc& bc) {
   const bool lp = bc.lower == Bc::Periodic, up = bc.upper == Bc::Periodic;
   if (lp != up)
-    throw UserError("fluid Poisson: an axis is periodic on one side only; make both sides "
-                    "periodic or neither");
+    throw UserError(
+        "fluid Poisson: an axis is periodic on one side only; make both sides "
+        "periodic or neither");
   if (n < 1) throw UserError("fluid Poisson: an axis needs at least one cell");
   constexpr double pi = std::numbers::pi;
   AxisSpectrum s;
@@ -50,8 +51,9 @@ AxisSpectrum axis_spectrum(int n, const AxisBc& bc) {
     }
   } else {
     if (lo != Bc::Dirichlet)
-      throw UserError("fluid Poisson: a face-located unknown with a Neumann low side is not "
-                      "supported; use Dirichlet-Dirichlet or Dirichlet-Neumann");
+      throw UserError(
+          "fluid Poisson: a face-located unknown with a Neumann low side is not "
+          "supported; use Dirichlet-Dirichlet or Dirichlet-Neumann");
     s.norm = 2.0 * n;
     if (hi == Bc::Dirichlet) {
       if (n < 2) throw UserError("fluid Poisson: face Dirichlet-Dirichlet needs at least 2 cells");

@@ -39,10 +39,10 @@ Int3 default_axis_order(const std::array<bool, 3>& periodic, const Int3& cells =
 class Decomposition {
  public:
   struct Options {
-    Int3 cells{};                     // global cells per axis
-    std::array<bool, 3> periodic{};   // per axis
-    std::array<int, 2> dims{0, 0};    // P1, P2; {0, 0} = most balanced pair that fits, P1 <= P2
-    Int3 order{-1, -1, -1};           // {-1,..} = default_axis_order(periodic)
+    Int3 cells{};                    // global cells per axis
+    std::array<bool, 3> periodic{};  // per axis
+    std::array<int, 2> dims{0, 0};   // P1, P2; {0, 0} = most balanced pair that fits, P1 <= P2
+    Int3 order{-1, -1, -1};          // {-1,..} = default_axis_order(periodic)
   };
 
   // Collective over `comm`. Throws fsi::UserError if an axis would get fewer cells than ranks

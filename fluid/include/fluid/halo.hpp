@@ -27,7 +27,10 @@ class Halo {
   void exchange(double* data) const;
   // A fluid::Field (or any type with its interface); ghost must be 1.
   template <class FieldT>
-    requires requires(FieldT& f) { f.stride_y(); f.data(); }
+  requires requires(FieldT& f) {
+    f.stride_y();
+    f.data();
+  }
   void exchange(FieldT& field) const {
     check_shape(Int3{field.nx(), field.ny(), field.nz()});
     exchange(field.data());

@@ -50,10 +50,10 @@ struct AxisBc {
 
 // Per-axis spectral data of one boundary pair and location on n cells.
 struct AxisSpectrum {
-  int unknowns = 0;             // n, or n-1 for face DD
+  int unknowns = 0;  // n, or n-1 for face DD
   fftw_r2r_kind forward{}, backward{};
-  double norm = 1.0;            // forward then backward multiplies by this
-  std::vector<double> lambda;   // modified wavenumbers times Δ², size n (entries >= unknowns: 0)
+  double norm = 1.0;           // forward then backward multiplies by this
+  std::vector<double> lambda;  // modified wavenumbers times Δ², size n (entries >= unknowns: 0)
 };
 // Throws fsi::UserError for unsupported combinations (mismatched periodic, face NN/ND).
 AxisSpectrum axis_spectrum(int n, const AxisBc& bc);
@@ -83,15 +83,23 @@ class PoissonSolver {
              double beta);
   // In place on the interior of a fluid::Field (or any type with its interface).
   template <class FieldT>
-    requires requires(FieldT& f) { f.stride_y(); f.stride_z(); f.index(1, 1, 1); }
+  requires requires(FieldT& f) {
+    f.stride_y();
+    f.stride_z();
+    f.index(1, 1, 1);
+  }
   void solve(FieldT& f, double alpha, double beta) {
     solve(f.data() + f.index(1, 1, 1), f.stride_y(), f.stride_z(), Int3{f.nx(), f.ny(), f.nz()},
           alpha, beta);
   }
   template <class FieldT>
-  void solve_poisson(FieldT& f_to_phi) { solve(f_to_phi, 0.0, 1.0); }
+  void solve_poisson(FieldT& f_to_phi) {
+    solve(f_to_phi, 0.0, 1.0);
+  }
   template <class FieldT>
-  void solve_helmholtz(FieldT& f_to_phi, double a) { solve(f_to_phi, 1.0, -a); }
+  void solve_helmholtz(FieldT& f_to_phi, double a) {
+    solve(f_to_phi, 1.0, -a);
+  }
 
   const std::array<AxisBc, 3>& bc() const { return bc_; }
 

@@ -28,7 +28,7 @@ class Transpose {
  private:
   MPI_Comm comm_;
   bool trivial_;
-  std::size_t count_a_, count_b_;  // local sizes in stage from, from + 1
+  std::size_t count_a_, count_b_;              // local sizes in stage from, from + 1
   std::vector<MPI_Datatype> type_a_, type_b_;  // per peer: block in layout a / layout b
   std::vector<int> counts_, displs_;
 };

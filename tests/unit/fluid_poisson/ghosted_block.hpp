@@ -9,7 +9,11 @@ namespace fsi::fluid::test {
 class Block {
  public:
   Block(int nx, int ny, int nz)
-      : nx_(nx), ny_(ny), nz_(nz), sy_(std::size_t(nx) + 2), sz_(sy_ * (std::size_t(ny) + 2)),
+      : nx_(nx),
+        ny_(ny),
+        nz_(nz),
+        sy_(std::size_t(nx) + 2),
+        sz_(sy_ * (std::size_t(ny) + 2)),
         data_(sz_ * (std::size_t(nz) + 2), 0.0) {}
   std::size_t index(int i, int j, int k) const {
     return std::size_t(i) + sy_ * std::size_t(j) + sz_ * std::size_t(k);

@@ -29,8 +29,8 @@ struct GlobalGrid {
 };
 
 // Value of phi at index `idx` (possibly a ghost, -1 or n) along axis a of point p.
-inline double ghost_value(const GlobalGrid& g, const std::vector<double>& phi,
-                          std::array<int, 3> p, int a) {
+inline double ghost_value(const GlobalGrid& g, const std::vector<double>& phi, std::array<int, 3> p,
+                          int a) {
   const int n = g.n[std::size_t(a)];
   const AxisBc& b = g.bc[std::size_t(a)];
   int& x = p[std::size_t(a)];
@@ -38,8 +38,14 @@ inline double ghost_value(const GlobalGrid& g, const std::vector<double>& phi,
   if (b.lower == Bc::Periodic) {
     x = (x + n) % n;
   } else if (b.location == Location::Cell) {
-    if (x < 0) { x = 0; sign = b.lower == Bc::Neumann ? 1.0 : -1.0; }
-    if (x >= n) { x = n - 1; sign = b.upper == Bc::Neumann ? 1.0 : -1.0; }
+    if (x < 0) {
+      x = 0;
+      sign = b.lower == Bc::Neumann ? 1.0 : -1.0;
+    }
+    if (x >= n) {
+      x = n - 1;
+      sign = b.upper == Bc::Neumann ? 1.0 : -1.0;
+    }
   } else {
     // Face i sits at (i + 1) Δ: index -1 is the low boundary face (Dirichlet 0).
     if (x < 0) return 0.0;
@@ -49,8 +55,8 @@ inline double ghost_value(const GlobalGrid& g, const std::vector<double>& phi,
   return sign * phi[g.index(p[0], p[1], p[2])];
 }
 
-inline std::vector<double> apply(const GlobalGrid& g, const std::vector<double>& phi,
-                                 double alpha, double beta, double spacing) {
+inline std::vector<double> apply(const GlobalGrid& g, const std::vector<double>& phi, double alpha,
+                                 double beta, double spacing) {
   std::vector<double> out(g.size(), 0.0);
   const double b = beta / (spacing * spacing);
   for (int k = 0; k < g.n[2]; ++k)

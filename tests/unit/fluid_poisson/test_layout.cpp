@@ -3,9 +3,9 @@
 #include <mpi.h>
 
 #include "fluid/decomposition.hpp"
-#include "ghosted_block.hpp"
 #include "fluid/halo.hpp"
 #include "fluid/transpose.hpp"
+#include "ghosted_block.hpp"
 
 using namespace fsi::fluid;
 
@@ -77,8 +77,10 @@ TEST_P(HaloTest, GhostsHoldGlobalNeighbours) {
           const int n = o.cells[std::size_t(a)];
           int& x = g[std::size_t(a)];
           if (x < 0 || x >= n) {
-            if (o.periodic[std::size_t(a)]) x = (x + n) % n;
-            else outside = true;
+            if (o.periodic[std::size_t(a)])
+              x = (x + n) % n;
+            else
+              outside = true;
           }
         }
         const double expect = outside ? -1.0 : tag(g[0], g[1], g[2]);
@@ -95,8 +97,8 @@ INSTANTIATE_TEST_SUITE_P(Periodicity, HaloTest,
 
 // Stage 0 -> 1 -> 2 puts every global value where the target stage's extents say, and back.
 TEST(Transpose, RoundTripMovesGlobalValues) {
-  for (const std::array<bool, 3> per : {std::array<bool, 3>{true, false, true},
-                                        std::array<bool, 3>{false, true, true}}) {
+  for (const std::array<bool, 3> per :
+       {std::array<bool, 3>{true, false, true}, std::array<bool, 3>{false, true, true}}) {
     Decomposition::Options o;
     o.cells = {7, 6, 9};
     o.periodic = per;

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "fluid/decomposition.hpp"
+#include "fluid/poisson.hpp"
 #include "fsi/error.hpp"
 #include "ghosted_block.hpp"
-#include "fluid/poisson.hpp"
 #include "reference_operator.hpp"
 
 using namespace fsi::fluid;
@@ -42,16 +42,14 @@ Worst& worst() {
   return w;
 }
 
-const std::array<AxisBc, 5> kCellPairs = {
-    AxisBc{Bc::Periodic, Bc::Periodic, Location::Cell},
-    AxisBc{Bc::Neumann, Bc::Neumann, Location::Cell},
-    AxisBc{Bc::Dirichlet, Bc::Dirichlet, Location::Cell},
-    AxisBc{Bc::Neumann, Bc::Dirichlet, Location::Cell},
-    AxisBc{Bc::Dirichlet, Bc::Neumann, Location::Cell}};
-const std::array<AxisBc, 3> kFacePairs = {
-    AxisBc{Bc::Periodic, Bc::Periodic, Location::Face},
-    AxisBc{Bc::Dirichlet, Bc::Dirichlet, Location::Face},
-    AxisBc{Bc::Dirichlet, Bc::Neumann, Location::Face}};
+const std::array<AxisBc, 5> kCellPairs = {AxisBc{Bc::Periodic, Bc::Periodic, Location::Cell},
+                                          AxisBc{Bc::Neumann, Bc::Neumann, Location::Cell},
+                                          AxisBc{Bc::Dirichlet, Bc::Dirichlet, Location::Cell},
+                                          AxisBc{Bc::Neumann, Bc::Dirichlet, Location::Cell},
+                                          AxisBc{Bc::Dirichlet, Bc::Neumann, Location::Cell}};
+const std::array<AxisBc, 3> kFacePairs = {AxisBc{Bc::Periodic, Bc::Periodic, Location::Face},
+                                          AxisBc{Bc::Dirichlet, Bc::Dirichlet, Location::Face},
+                                          AxisBc{Bc::Dirichlet, Bc::Neumann, Location::Face}};
 
 std::string name(const AxisBc& b) {
   auto c = [](Bc x) { return x == Bc::Periodic ? 'P' : (x == Bc::Neumann ? 'N' : 'D'); };
@@ -63,8 +61,8 @@ std::string name(const std::array<AxisBc, 3>& bc) {
 
 bool all_singular(const std::array<AxisBc, 3>& bc) {
   for (const auto& b : bc) {
-    const bool ok = b.lower == Bc::Periodic ||
-                    (b.location == Location::Cell && b.lower == Bc::Neumann && b.upper == Bc::Neumann);
+    const bool ok = b.lower == Bc::Periodic || (b.location == Location::Cell &&
+                                                b.lower == Bc::Neumann && b.upper == Bc::Neumann);
     if (!ok) return false;
   }
   return true;
@@ -205,9 +203,12 @@ struct Mode {
 };
 Mode mode_for(const AxisBc& b) {
   using std::numbers::pi;
-  if (b.lower == Bc::Periodic) return {2 * pi, [](double k, double x) { return std::cos(k * x) + std::sin(k * x); }};
-  if (b.lower == Bc::Neumann && b.upper == Bc::Neumann) return {pi, [](double k, double x) { return std::cos(k * x); }};
-  if (b.lower == Bc::Dirichlet && b.upper == Bc::Dirichlet) return {pi, [](double k, double x) { return std::sin(k * x); }};
+  if (b.lower == Bc::Periodic)
+    return {2 * pi, [](double k, double x) { return std::cos(k * x) + std::sin(k * x); }};
+  if (b.lower == Bc::Neumann && b.upper == Bc::Neumann)
+    return {pi, [](double k, double x) { return std::cos(k * x); }};
+  if (b.lower == Bc::Dirichlet && b.upper == Bc::Dirichlet)
+    return {pi, [](double k, double x) { return std::sin(k * x); }};
   if (b.lower == Bc::Neumann) return {pi / 2, [](double k, double x) { return std::cos(k * x); }};
   return {pi / 2, [](double k, double x) { return std::sin(k * x); }};
 }
@@ -227,7 +228,9 @@ double manufactured_error(const std::array<AxisBc, 3>& bc, int n, double alpha, 
         const std::array<int, 3> idx{i, j, k};
         double v = 1.0;
         for (int a = 0; a < 3; ++a) {
-          const double x = (idx[std::size_t(a)] + (bc[std::size_t(a)].location == Location::Cell ? 0.5 : 1.0)) * dx;
+          const double x =
+              (idx[std::size_t(a)] + (bc[std::size_t(a)].location == Location::Cell ? 0.5 : 1.0)) *
+              dx;
           v *= m[std::size_t(a)].f(m[std::size_t(a)].k, x);
         }
         exact[g.index(i, j, k)] = v;
@@ -238,7 +241,8 @@ double manufactured_error(const std::array<AxisBc, 3>& bc, int n, double alpha, 
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
-        if (g.is_unknown(i, j, k)) err = std::max(err, std::abs(phi[g.index(i, j, k)] - exact[g.index(i, j, k)]));
+        if (g.is_unknown(i, j, k))
+          err = std::max(err, std::abs(phi[g.index(i, j, k)] - exact[g.index(i, j, k)]));
   return err;
 }
 
