@@ -45,7 +45,7 @@ struct TransportOptions {
   std::string endpoint;  // control endpoint; participants in MPMD may leave it empty
   std::string run_token;
   double heartbeat_interval_s = 1.0;
-  double peer_timeout_s = 8.0;
+  double peer_timeout_s = 6.0;  // silence after which a peer counts as dead
   double registration_timeout_s = 60.0;  // coupler: all Hellos; participant: the Welcome
   std::vector<std::string> capabilities;
 

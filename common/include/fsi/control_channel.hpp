@@ -23,8 +23,9 @@ inline constexpr int kPeerLostExitCode = 75;
 
 struct ChannelOptions {
   double heartbeat_interval_s = 1.0;
-  double peer_timeout_s = 8.0;  // < 10 s so a dead peer is noticed and reported within 10 s
+  double peer_timeout_s = 6.0;  // < 10 s so a dead peer is noticed and reported within 10 s
   std::string run_token;        // put into every Envelope sent; required in every one received
+  std::string self_name = "fsi";  // prefix of log lines on stderr ("coupler", "fluid")
 };
 
 // ZeroMQ routing id of a peer on the coupler's ROUTER; the participant side uses kCoupler.

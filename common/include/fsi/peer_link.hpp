@@ -46,6 +46,7 @@ class PeerLink {
   ~PeerLink();
 
  private:
+  friend class CouplerTransport;
   std::unique_ptr<Impl> impl_;
 };
 
@@ -74,6 +75,10 @@ class CouplerTransport {
 
   // Stop to every idle peer, then waits for their Done.
   void stop_all(const std::string& reason);
+  // After a failure: sends Error(message) to every registered participant that has not
+  // stopped, so they exit at once (non-zero) instead of waiting for their peer timeout.
+  // Waits at most ~0.5 s for delivery; never blocks on MPI.
+  void abort_all(const std::string& message);
 
   struct Impl;
 

@@ -1,0 +1,37 @@
+#pragma once
+// The MPI side of an exchange (docs/protocol.md §4): a point set travels as two messages from
+// one group leader to the other over their intercommunicator, ids (int64, N) then the
+// field-major values (double, N * values_per_point), with fixed tags per direction.
+#include <mpi.h>
+
+#include <span>
+
+#include "fsi/interface_data.hpp"
+
+namespace fsi::data_plane {
+
+inline constexpr int kTagToParticipantIds = 7101;
+inline constexpr int kTagToParticipantValues = 7102;
+inline constexpr int kTagToCouplerIds = 7201;
+inline constexpr int kTagToCouplerValues = 7202;
+
+// MPI int count of a buffer; throws UserError beyond 2^31-1 elements.
+int mpi_count(std::size_t n);
+
+// Waits for all requests with MPI_Testall, sleeping between tests (from 0 growing to 1 ms),
+// so that a rank waiting for a busy peer uses almost no CPU (no spinning MPI_Wait).
+void wait_sleeping(std::span<MPI_Request> requests);
+// MPI_Ibcast + wait_sleeping.
+void bcast_sleeping(void* buffer, int count, MPI_Datatype type, int root, MPI_Comm comm);
+
+// Blocking send of ids and values to rank `dest` of `comm`.
+void send(const InterfaceData& data, MPI_Comm comm, int dest, int tag_ids, int tag_values);
+// Starts sends (two requests) of ids and values; `data` must stay untouched until completion.
+void isend(const InterfaceData& data, MPI_Comm comm, int dest, int tag_ids, int tag_values,
+           MPI_Request requests[2]);
+// Receives into `data` (already shaped: fields and size set) and waits (sleeping).
+void recv(InterfaceData& data, MPI_Comm comm, int source, int tag_ids, int tag_values);
+// Broadcast of a shaped point set inside a group.
+void bcast(InterfaceData& data, int root, MPI_Comm comm);
+
+}  // namespace fsi::data_plane
