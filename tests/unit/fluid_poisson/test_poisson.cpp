@@ -85,28 +85,43 @@ Decomposition::Options options(const std::array<int, 3>& n, const std::array<Axi
   return o;
 }
 
-// Solves on the decomposition with f given globally, returns the global solution on every rank.
-std::vector<double> solve_global(const GlobalGrid& g, const std::vector<double>& f, double alpha,
-                                 double beta, double spacing,
-                                 const std::array<int, 2>& dims = {0, 0},
-                                 MPI_Comm comm = MPI_COMM_WORLD) {
+using Equation = std::pair<double, double>;  // (alpha, beta)
+
+// Solves each equation on one decomposition and solver with f given globally; returns the
+// global solutions on every rank.
+std::vector<std::vector<double>> solve_global(const GlobalGrid& g, const std::vector<double>& f,
+                                              const std::vector<Equation>& equations,
+                                              double spacing,
+                                              const std::array<int, 2>& dims = {0, 0},
+                                              MPI_Comm comm = MPI_COMM_WORLD) {
   Decomposition d(comm, options(g.n, g.bc, dims));
   PoissonSolver solver(d, g.bc, spacing, FFTW_ESTIMATE);
   const Extent& e = d.home();
   fsi::fluid::test::Block field(e.n[0], e.n[1], e.n[2]);
-  field.fill(std::nan(""));  // ghosts must not be read
-  for (int k = 0; k < e.n[2]; ++k)
-    for (int j = 0; j < e.n[1]; ++j)
-      for (int i = 0; i < e.n[0]; ++i)
-        field(i + 1, j + 1, k + 1) = f[g.index(e.lo[0] + i, e.lo[1] + j, e.lo[2] + k)];
-  solver.solve(field, alpha, beta);
-  std::vector<double> local(g.size(), 0.0), phi(g.size(), 0.0);
-  for (int k = 0; k < e.n[2]; ++k)
-    for (int j = 0; j < e.n[1]; ++j)
-      for (int i = 0; i < e.n[0]; ++i)
-        local[g.index(e.lo[0] + i, e.lo[1] + j, e.lo[2] + k)] = field(i + 1, j + 1, k + 1);
-  MPI_Allreduce(local.data(), phi.data(), int(g.size()), MPI_DOUBLE, MPI_SUM, comm);
-  return phi;
+  std::vector<std::vector<double>> out;
+  for (const auto& [alpha, beta] : equations) {
+    field.fill(std::nan(""));  // ghosts must not be read
+    for (int k = 0; k < e.n[2]; ++k)
+      for (int j = 0; j < e.n[1]; ++j)
+        for (int i = 0; i < e.n[0]; ++i)
+          field(i + 1, j + 1, k + 1) = f[g.index(e.lo[0] + i, e.lo[1] + j, e.lo[2] + k)];
+    solver.solve(field, alpha, beta);
+    std::vector<double> local(g.size(), 0.0), phi(g.size(), 0.0);
+    for (int k = 0; k < e.n[2]; ++k)
+      for (int j = 0; j < e.n[1]; ++j)
+        for (int i = 0; i < e.n[0]; ++i)
+          local[g.index(e.lo[0] + i, e.lo[1] + j, e.lo[2] + k)] = field(i + 1, j + 1, k + 1);
+    MPI_Allreduce(local.data(), phi.data(), int(g.size()), MPI_DOUBLE, MPI_SUM, comm);
+    out.push_back(std::move(phi));
+  }
+  return out;
+}
+
+std::vector<double> solve_global(const GlobalGrid& g, const std::vector<double>& f, double alpha,
+                                 double beta, double spacing,
+                                 const std::array<int, 2>& dims = {0, 0},
+                                 MPI_Comm comm = MPI_COMM_WORLD) {
+  return solve_global(g, f, {Equation{alpha, beta}}, spacing, dims, comm)[0];
 }
 
 // Deterministic pseudo-random right-hand side (same on every rank count).
@@ -124,8 +139,7 @@ std::vector<double> random_rhs(const GlobalGrid& g) {
 
 // max |A phi - f| / max |f| over the unknowns, with the compatible part of f for singular cases.
 double relative_residual(const GlobalGrid& g, std::vector<double> f, double alpha, double beta,
-                         double spacing, const std::array<int, 2>& dims) {
-  const std::vector<double> phi = solve_global(g, f, alpha, beta, spacing, dims);
+                         double spacing, const std::vector<double>& phi) {
   if (alpha == 0.0 && all_singular(g.bc)) {
     double mean = 0.0;
     for (double v : f) mean += v;
@@ -155,9 +169,11 @@ void check_residuals(const std::array<AxisBc, 3>& bc, const std::array<int, 3>& 
   const double dx = 0.1;
   const std::vector<double> f = random_rhs(g);
   // Poisson, and implicit diffusion with a = 0.7 Δ² (a typical nu dt / 2 ratio).
+  const Equation poisson{0.0, 1.0}, helmholtz{1.0, -0.7 * dx * dx};
   for (const auto& dims : dims_variants()) {
-    const double rp = relative_residual(g, f, 0.0, 1.0, dx, dims);
-    const double rh = relative_residual(g, f, 1.0, -0.7 * dx * dx, dx, dims);
+    const auto phi = solve_global(g, f, {poisson, helmholtz}, dx, dims);
+    const double rp = relative_residual(g, f, poisson.first, poisson.second, dx, phi[0]);
+    const double rh = relative_residual(g, f, helmholtz.first, helmholtz.second, dx, phi[1]);
     EXPECT_LT(rp, 1e-12) << "Poisson " << name(bc) << " dims " << dims[0] << "x" << dims[1];
     EXPECT_LT(rh, 1e-12) << "Helmholtz " << name(bc) << " dims " << dims[0] << "x" << dims[1];
     worst().residual = std::max({worst().residual, rp, rh});
@@ -213,15 +229,17 @@ Mode mode_for(const AxisBc& b) {
   return {pi / 2, [](double k, double x) { return std::sin(k * x); }};
 }
 
-// Max error of the discrete solution against the analytic one on an n^3 grid of [0, 1]^3.
-double manufactured_error(const std::array<AxisBc, 3>& bc, int n, double alpha, double beta) {
+// Max error of the discrete solutions against the analytic one v on an n^3 grid of [0, 1]^3,
+// per equation: (alpha + beta ∇²) v = (alpha - beta k²) v, solved with f = v and scaled.
+std::vector<double> manufactured_errors(const std::array<AxisBc, 3>& bc, int n,
+                                        const std::vector<Equation>& equations) {
   GlobalGrid g;
   g.n = {n, n, n};
   g.bc = bc;
   const double dx = 1.0 / n;
   std::array<Mode, 3> m{mode_for(bc[0]), mode_for(bc[1]), mode_for(bc[2])};
   const double k2 = m[0].k * m[0].k + m[1].k * m[1].k + m[2].k * m[2].k;
-  std::vector<double> exact(g.size()), f(g.size());
+  std::vector<double> exact(g.size());
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
@@ -234,28 +252,37 @@ double manufactured_error(const std::array<AxisBc, 3>& bc, int n, double alpha, 
           v *= m[std::size_t(a)].f(m[std::size_t(a)].k, x);
         }
         exact[g.index(i, j, k)] = v;
-        f[g.index(i, j, k)] = (alpha - beta * k2) * v;  // (alpha + beta ∇²) v
       }
-  const std::vector<double> phi = solve_global(g, f, alpha, beta, dx);
-  double err = 0.0;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        if (g.is_unknown(i, j, k))
-          err = std::max(err, std::abs(phi[g.index(i, j, k)] - exact[g.index(i, j, k)]));
-  return err;
+  const auto phi = solve_global(g, exact, equations, dx);
+  std::vector<double> errors;
+  for (std::size_t e = 0; e < equations.size(); ++e) {
+    const double c = equations[e].first - equations[e].second * k2;
+    double err = 0.0;
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+          if (g.is_unknown(i, j, k)) {
+            const std::size_t q = g.index(i, j, k);
+            err = std::max(err, std::abs(c * phi[e][q] - exact[q]));
+          }
+    errors.push_back(err);
+  }
+  return errors;
 }
 
 void check_order(const std::array<AxisBc, 3>& bc) {
-  for (const auto& [alpha, beta] : {std::pair{0.0, 1.0}, std::pair{1.0, -0.05}}) {
-    const double e16 = manufactured_error(bc, 16, alpha, beta);
-    const double e32 = manufactured_error(bc, 32, alpha, beta);
-    const double order = std::log2(e16 / e32);
+  const std::vector<Equation> equations{{0.0, 1.0}, {1.0, -0.05}};
+  const auto e16 = manufactured_errors(bc, 16, equations);
+  const auto e32 = manufactured_errors(bc, 32, equations);
+  for (std::size_t e = 0; e < equations.size(); ++e) {
+    const double order = std::log2(e16[e] / e32[e]);
     worst().order_min = std::min(worst().order_min, order);
     worst().order_max = std::max(worst().order_max, order);
-    EXPECT_GT(order, 1.9) << name(bc) << " alpha " << alpha << ": e16 " << e16 << " e32 " << e32;
+    const double alpha = equations[e].first;
+    EXPECT_GT(order, 1.9) << name(bc) << " alpha " << alpha << ": e16 " << e16[e] << " e32 "
+                          << e32[e];
     EXPECT_LT(order, 2.1) << name(bc) << " alpha " << alpha;
-    EXPECT_LT(e32, 0.05) << name(bc);
+    EXPECT_LT(e32[e], 0.05) << name(bc);
   }
 }
 
