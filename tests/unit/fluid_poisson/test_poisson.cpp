@@ -200,6 +200,23 @@ TEST(PoissonResidual, FaceLocatedUnknownOnEachAxis) {
   worst().print_residual("cell and face pairs");
 }
 
+// Odd cell counts (halfcomplex layout without a Nyquist entry, uneven rank blocks).
+TEST(PoissonResidual, OddCellCounts) {
+  for (int a = 0; a < 3; ++a) {
+    for (const auto& pair : kCellPairs) {
+      std::array<AxisBc, 3> bc{kCellPairs[0], kCellPairs[3], kCellPairs[0]};
+      bc[std::size_t(a)] = pair;
+      check_residuals(bc, {9, 7, 5});
+    }
+    for (const auto& face : kFacePairs) {
+      std::array<AxisBc, 3> bc{kCellPairs[1], kCellPairs[2], kCellPairs[0]};
+      bc[std::size_t(a)] = face;
+      check_residuals(bc, {9, 7, 5});
+    }
+  }
+  worst().print_residual("odd counts");
+}
+
 // 2D runs: a single cell along z (periodic or Neumann), every pair in x and y.
 TEST(PoissonResidual, SingleCellAxis) {
   for (const auto& bx : kCellPairs)
