@@ -11,6 +11,8 @@
 #include <numbers>
 #include <string>
 
+#include <unistd.h>
+
 #include "fluid/decomposition.hpp"
 #include "fluid/poisson.hpp"
 #include "fsi/error.hpp"
@@ -369,7 +371,9 @@ namespace {
 TEST(PoissonWisdom, SavedWisdomReproducesThePlans) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  const std::string path = ::testing::TempDir() + "fluid_poisson_wisdom_" + std::to_string(rank);
+  // Per process (ctest may run the 1-, 2- and 4-rank tests at the same time).
+  const std::string path = ::testing::TempDir() + "fluid_poisson_wisdom_" +
+                           std::to_string(getpid()) + "_" + std::to_string(rank);
   Decomposition::Options o;
   o.cells = {24, 12, 16};
   o.periodic = {true, false, true};
