@@ -61,6 +61,8 @@ void FluidDriver::prepare(const std::filesystem::path& restart) {
   }
   diag_ = diagnose(state_, grid_, config_.bc, config_.settings, comm());
   if (!out_dir_.empty()) {
+    if (rank_ == 0) std::filesystem::create_directories(out_dir_);
+    MPI_Barrier(comm());
     if (config_.history && rank_ == 0)
       history_ = std::make_unique<CsvWriter>(
           out_dir_ / "history.csv",
