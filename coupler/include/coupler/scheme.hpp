@@ -28,8 +28,11 @@ struct SchemeSettings {
   bool continue_unconverged = false;    // a window that reaches max_iterations unconverged:
                                         // false = throw ConvergenceError, true = accept, flag it
   double blowup_limit = 1e12;   // |interface value| above this is a blow-up (field's unit)
-  double blowup_growth = 1e6;   // |value| above growth x the field's first nonzero magnitude is
-                                // a blow-up (0 = off)
+  double blowup_growth = 1e6;   // |value| above growth x the field's reference magnitude is a
+                                // blow-up (0 = off). Reference: largest |value| of the initial
+                                // exchange and of the first window in which the field is nonzero
+                                // (so a run starting from rest with round-off-sized first values
+                                // should set 0 here and rely on blowup_limit)
 };
 
 class CouplingScheme {
