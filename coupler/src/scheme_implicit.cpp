@@ -23,20 +23,23 @@ std::string fmt(double v) {
 
 struct FieldVerdict {
   ResidualNorms worst{};
-  std::string worst_field;
+  std::size_t worst_field = 0;  // index into the data's fields (name looked up on failure)
   bool satisfied = true;
 };
 
-FieldVerdict judge(const InterfaceData& in, const InterfaceData& out, const ConvergenceCriteria& c) {
+template <class Accelerated>
+FieldVerdict judge(const InterfaceData& in, const InterfaceData& out, const ConvergenceCriteria& c,
+                   Accelerated&& accelerated) {
   FieldVerdict v;
   bool first = true;
   for (std::size_t f = 0; f < out.fields.size(); ++f) {
+    if (!accelerated(out.fields[f].name)) continue;  // passed through, not iterated on
     const ResidualNorms r = residual_norms(in.fields[f].values, out.fields[f].values);
     v.satisfied = v.satisfied && c.satisfied(r);
     if (first || r.relative > v.worst.relative ||
         (r.relative == v.worst.relative && r.absolute > v.worst.absolute)) {
       v.worst = r;
-      v.worst_field = out.fields[f].name;
+      v.worst_field = f;
       first = false;
     }
   }
@@ -48,7 +51,8 @@ class ImplicitScheme final : public CouplingScheme {
   ImplicitScheme(bool serial, const SchemeSettings& s, Participant& first, Participant& second)
       : CouplingScheme(s, first, second),
         serial_(serial),
-        acceleration_(make_acceleration(s.acceleration)) {
+        acceleration_(make_acceleration(s.acceleration)),
+        accelerated_{&settings_.accelerated_fields} {
     const auto& c = s.convergence;
     if (!(c.absolute_limit > 0.0) && !(c.relative_limit > 0.0))
       throw UserError("coupling.convergence: set an absolute or a relative residual limit > 0");
@@ -68,6 +72,7 @@ class ImplicitScheme final : public CouplingScheme {
     in_second_ = last_second_;  // constant extrapolation of the last accepted values
     in_first_ = last_first_;
     for (int k = 0;; ++k) {
+      if (k == 0) check_accelerated_fields();
       WindowRequest q1 = r1;
       WindowRequest q2 = r2;
       q1.iteration = k;
@@ -89,11 +94,11 @@ class ImplicitScheme final : public CouplingScheme {
       bool converged = layout_ok && k + 1 >= crit.min_iterations;
       FieldVerdict vs, vf;
       if (layout_ok) {
-        vs = judge(in_second_, out_second_, crit);
+        vs = judge(in_second_, out_second_, crit, accelerated_);
         stats.residual_second = vs.worst;
         converged = converged && vs.satisfied;
         if (!serial_) {
-          vf = judge(in_first_, out_first_, crit);
+          vf = judge(in_first_, out_first_, crit, accelerated_);
           stats.residual_first = vf.worst;
           converged = converged && vf.satisfied;
         }
@@ -136,20 +141,25 @@ class ImplicitScheme final : public CouplingScheme {
   void for_each_segment(F&& f) {
     std::size_t seg = 0;
     std::size_t offset = 0;
-    for (std::size_t i = 0; i < out_second_.fields.size(); ++i, ++seg) {
-      f(seg, offset, in_second_.fields[i].values, out_second_.fields[i].values);
-      offset += out_second_.fields[i].values.size();
-    }
-    if (serial_) return;
-    for (std::size_t i = 0; i < out_first_.fields.size(); ++i, ++seg) {
-      f(seg, offset, in_first_.fields[i].values, out_first_.fields[i].values);
-      offset += out_first_.fields[i].values.size();
-    }
+    const auto walk = [&](InterfaceData& in, InterfaceData& out) {
+      for (std::size_t i = 0; i < out.fields.size(); ++i) {
+        if (!accelerated_(out.fields[i].name)) continue;
+        f(seg, offset, in.fields[i].values, out.fields[i].values);
+        offset += out.fields[i].values.size();
+        ++seg;
+      }
+    };
+    walk(in_second_, out_second_);
+    if (!serial_) walk(in_first_, out_first_);
   }
 
   void accelerate(int iteration) {
-    const std::size_t n = value_count(out_second_) + (serial_ ? 0 : value_count(out_first_));
-    const std::size_t nseg = out_second_.fields.size() + (serial_ ? 0 : out_first_.fields.size());
+    std::size_t n = 0;
+    std::size_t nseg = 0;
+    for_each_segment([&](std::size_t, std::size_t, std::vector<double>&, std::vector<double>& out) {
+      n += out.size();
+      ++nseg;
+    });
     if (x_.size() != n) {  // allocation only when the point set changes
       x_.assign(n, 0.0);
       h_.assign(n, 0.0);
@@ -160,8 +170,8 @@ class ImplicitScheme final : public CouplingScheme {
       largest_rms_.assign(nseg, 0.0);
     }
     if (nseg > 0 && (iteration == 0 || scales_[0] == 0.0)) update_scales(n);
-    for_each_segment([&](std::size_t seg, std::size_t off, const std::vector<double>& in,
-                         const std::vector<double>& out) {
+    for_each_segment([&](std::size_t seg, std::size_t off, std::vector<double>& in,
+                         std::vector<double>& out) {
       const double inv = 1.0 / scales_[seg];
       for (std::size_t i = 0; i < in.size(); ++i) {
         x_[off + i] = in[i] * inv;
@@ -169,20 +179,44 @@ class ImplicitScheme final : public CouplingScheme {
       }
     });
     acceleration_->compute(iteration, x_, h_, next_);
-    // New inputs: same layout as the outputs; values from next_.
-    in_second_ = out_second_;
-    if (!serial_) in_first_ = out_first_;
-    std::size_t seg = 0;
-    std::size_t off = 0;
-    const auto scatter = [&](InterfaceData& d) {
-      for (auto& f : d.fields) {
-        for (std::size_t i = 0; i < f.values.size(); ++i) f.values[i] = next_[off + i] * scales_[seg];
-        off += f.values.size();
-        ++seg;
-      }
-    };
-    scatter(in_second_);
-    if (!serial_) scatter(in_first_);
+    // New inputs: the outputs (fields not accelerated pass through), accelerated values from
+    // next_.
+    for_each_segment([&](std::size_t seg, std::size_t off, std::vector<double>& in,
+                         std::vector<double>& out) {
+      (void)out;
+      for (std::size_t i = 0; i < in.size(); ++i) in[i] = next_[off + i] * scales_[seg];
+    });
+    copy_passed_through(out_second_, in_second_);
+    if (!serial_) copy_passed_through(out_first_, in_first_);
+  }
+
+  // Fields that are not accelerated take their latest output as the next input.
+  void copy_passed_through(const InterfaceData& out, InterfaceData& in) {
+    in.time = out.time;
+    in.ids = out.ids;  // same size (layout checked): no allocation
+    for (std::size_t i = 0; i < out.fields.size(); ++i)
+      if (!accelerated_(out.fields[i].name)) in.fields[i].values = out.fields[i].values;
+  }
+
+  // Every name in accelerated_fields must be sent by a participant (a typo would silently
+  // leave the data unaccelerated and unchecked).
+  void check_accelerated_fields() const {
+    for (const auto& name : settings_.accelerated_fields) {
+      const bool found = last_second_.find(name) != nullptr ||
+                         (!serial_ && last_first_.find(name) != nullptr);
+      if (found) continue;
+      std::string have;
+      const auto list = [&](const InterfaceData& d) {
+        for (const auto& f : d.fields) have += (have.empty() ? "" : ", ") + f.name;
+      };
+      list(last_second_);
+      if (!serial_) list(last_first_);
+      throw UserError("coupling.accelerated_fields names '" + name + "', which " +
+                      (serial_ ? "the second participant ('" + second_.name() + "') does"
+                               : "neither participant does") +
+                      " not send; fields iterated on by " + this->name() + ": " +
+                      (have.empty() ? "none" : have));
+    }
   }
 
   // Per-field scale: the largest RMS of the field's output at a window's first iteration so
@@ -218,8 +252,11 @@ class ImplicitScheme final : public CouplingScheme {
                          bool layout_ok) const {
     const auto& c = settings_.convergence;
     std::string what;
-    const auto describe = [&](const FieldVerdict& v, const std::string& sender) {
-      what += " field '" + v.worst_field + "' sent by '" + sender + "': relative residual " +
+    const auto describe = [&](const FieldVerdict& v, const InterfaceData& data,
+                              const std::string& sender) {
+      const std::string field =
+          v.worst_field < data.fields.size() ? data.fields[v.worst_field].name : "?";
+      what += " field '" + field + "' sent by '" + sender + "': relative residual " +
               fmt(v.worst.relative) + " (limit " +
               (c.relative_limit > 0.0 ? fmt(c.relative_limit) : std::string("unused")) +
               "), absolute " + fmt(v.worst.absolute) + " (limit " +
@@ -228,8 +265,8 @@ class ImplicitScheme final : public CouplingScheme {
     if (!layout_ok) {
       what = " a participant changed its point set in the last iteration;";
     } else {
-      describe(vs, second_.name());
-      if (!serial_) describe(vf, first_.name());
+      describe(vs, out_second_, second_.name());
+      if (!serial_) describe(vf, out_first_, first_.name());
     }
     throw ConvergenceError(
         "coupling window " + std::to_string(r.window) + " (t = " + fmt(r.t0) + " s to " +
@@ -240,8 +277,20 @@ class ImplicitScheme final : public CouplingScheme {
         "window, or set coupling.continue_unconverged = true to accept such windows");
   }
 
+  // Whether a field is iterated on (accelerated and judged): all when the list is empty.
+  struct AcceleratedFields {
+    const std::vector<std::string>* names;
+    bool operator()(const std::string& field) const {
+      if (names->empty()) return true;
+      for (const auto& n : *names)
+        if (n == field) return true;
+      return false;
+    }
+  };
+
   bool serial_;
   std::unique_ptr<Acceleration> acceleration_;
+  AcceleratedFields accelerated_;
   InterfaceData in_first_, in_second_;    // inputs of the current iteration
   InterfaceData out_first_, out_second_;  // outputs of the current iteration
   std::vector<double> x_, h_, next_;      // scaled accelerated vectors

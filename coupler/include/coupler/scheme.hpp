@@ -25,6 +25,10 @@ namespace fsi::coupling {
 struct SchemeSettings {
   AccelerationSettings acceleration{};  // implicit schemes only
   ConvergenceCriteria convergence{};    // implicit schemes only
+  // Implicit schemes: names of the exchanged fields that are iterated on (accelerated and
+  // checked for convergence); the others (e.g. marker normals and areas) pass through with
+  // their latest values. Empty = all fields. A name no participant sends is a UserError.
+  std::vector<std::string> accelerated_fields{};
   bool continue_unconverged = false;    // a window that reaches max_iterations unconverged:
                                         // false = throw ConvergenceError, true = accept, flag it
   double blowup_limit = 1e12;   // |interface value| above this is a blow-up (field's unit)

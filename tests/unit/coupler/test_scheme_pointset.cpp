@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "coupler/scheme.hpp"
+#include "fsi/error.hpp"
 
 using namespace fsi::coupling;
 
@@ -109,4 +110,75 @@ TEST(SchemePointSet, RunToShortensTheLastWindow) {
   EXPECT_DOUBLE_EQ(stats[2].t0, 0.2);
   EXPECT_DOUBLE_EQ(stats[2].t1, 0.25);
   EXPECT_EQ(stats[1].window, 1);
+}
+
+namespace {
+// LinearSecond plus a field "noise" that changes at every call (like marker normals that
+// wobble with each iteration's load): iterating on it can never converge.
+class NoisySecond : public Participant {
+ public:
+  std::string name() const override { return "noisy-second"; }
+  void start_advance(const WindowRequest& r, const InterfaceData& in) override {
+    inner_.start_advance(r, in);
+  }
+  WindowResult finish_advance(InterfaceData& out) override {
+    const WindowResult res = inner_.finish_advance(out);
+    auto noise = out.add_field("noise", 1);
+    ++calls_;
+    for (std::size_t i = 0; i < noise.size(); ++i) noise[i] = std::sin(double(calls_ + i));
+    return res;
+  }
+  int calls() const { return calls_; }
+
+ private:
+  LinearSecond inner_;
+  int calls_ = 0;
+};
+}  // namespace
+
+TEST(SchemePointSet, OnlyAcceleratedFieldsAreIteratedOn) {
+  for (const char* scheme : {"serial-implicit", "parallel-implicit"}) {
+    LinearFirst first;
+    NoisySecond second;
+    SchemeSettings s;
+    s.acceleration.method = "iqn-ils";
+    s.convergence.relative_limit = 1e-12;
+    s.convergence.max_iterations = 30;
+    s.accelerated_fields = {"x", "f"};
+    if (std::string(scheme) == "serial-implicit") s.accelerated_fields = {"x"};
+    auto c = make_scheme(scheme, s, first, second);
+    const auto stats = c->run_to(0.0, 0.3, 0.1);
+    for (const auto& w : stats) EXPECT_TRUE(w.converged) << scheme;
+    // The pass-through field holds the latest output, unchanged by the acceleration.
+    const InterfaceField* noise = c->last_second().find("noise");
+    ASSERT_NE(noise, nullptr);
+    EXPECT_DOUBLE_EQ(noise->values[0], std::sin(double(second.calls())));
+    const double x_star = (1.5 + 0.1 + 0.05 * 2) / 4.0;
+    EXPECT_NEAR(c->last_second().find("x")->values[0], x_star, 1e-10) << scheme;
+  }
+  // Iterating on every field, the noise never converges: a loud failure naming it.
+  LinearFirst first;
+  NoisySecond second;
+  SchemeSettings s;
+  s.convergence.max_iterations = 8;
+  auto all = make_scheme("serial-implicit", s, first, second);
+  try {
+    all->run_to(0.0, 0.1, 0.1);
+    FAIL() << "no error";
+  } catch (const ConvergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("'noise'"), std::string::npos) << e.what();
+  }
+  // A typo in the list is a UserError naming the fields that are sent.
+  LinearFirst f2;
+  NoisySecond s2;
+  s.accelerated_fields = {"positon"};
+  auto typo = make_scheme("serial-implicit", s, f2, s2);
+  try {
+    typo->run_to(0.0, 0.1, 0.1);
+    FAIL() << "no error";
+  } catch (const fsi::UserError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'positon'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("x, noise"), std::string::npos) << msg;
+  }
 }
