@@ -16,31 +16,25 @@ int mpi_count(std::size_t n) {
   return static_cast<int>(n);
 }
 
-void wait_sleeping(std::span<MPI_Request> requests) {
-  auto sleep = std::chrono::microseconds(0);
+void wait_sleeping(std::span<MPI_Request> requests, std::chrono::microseconds spin,
+                   std::chrono::microseconds max_sleep) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   for (;;) {
     int done = 0;
     MPI_Testall(static_cast<int>(requests.size()), requests.data(), &done, MPI_STATUSES_IGNORE);
     if (done) return;
-    if (sleep.count() > 0) std::this_thread::sleep_for(sleep);
-    // The first ~50 tests spin (a reply in flight completes within microseconds), then sleep
-    // grows geometrically to 1 ms.
-    static constexpr auto kMaxSleep = std::chrono::microseconds(1000);
-    sleep = sleep.count() == 0 ? std::chrono::microseconds(1)
-                               : std::min(kMaxSleep, sleep + sleep / 4 + std::chrono::microseconds(1));
+    const auto waited = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start);
+    if (waited < spin) continue;
+    std::this_thread::sleep_for(std::clamp(waited / 10, std::chrono::microseconds(20), max_sleep));
   }
 }
 
-void bcast_sleeping(void* buffer, int count, MPI_Datatype type, int root, MPI_Comm comm) {
+void bcast_sleeping(void* buffer, int count, MPI_Datatype type, int root, MPI_Comm comm,
+                    std::chrono::microseconds spin, std::chrono::microseconds max_sleep) {
   MPI_Request request = MPI_REQUEST_NULL;
   MPI_Ibcast(buffer, count, type, root, comm, &request);
-  wait_sleeping(std::span<MPI_Request>(&request, 1));
-}
-
-void send(const InterfaceData& data, MPI_Comm comm, int dest, int tag_ids, int tag_values) {
-  MPI_Send(data.ids().data(), mpi_count(data.size()), MPI_INT64_T, dest, tag_ids, comm);
-  MPI_Send(data.values().data(), mpi_count(data.values().size()), MPI_DOUBLE, dest, tag_values,
-           comm);
+  wait_sleeping(std::span<MPI_Request>(&request, 1), spin, max_sleep);
 }
 
 void isend(const InterfaceData& data, MPI_Comm comm, int dest, int tag_ids, int tag_values,
@@ -49,6 +43,12 @@ void isend(const InterfaceData& data, MPI_Comm comm, int dest, int tag_ids, int 
             &requests[0]);
   MPI_Isend(data.values().data(), mpi_count(data.values().size()), MPI_DOUBLE, dest, tag_values,
             comm, &requests[1]);
+}
+
+void send(const InterfaceData& data, MPI_Comm comm, int dest, int tag_ids, int tag_values) {
+  MPI_Request requests[2];
+  isend(data, comm, dest, tag_ids, tag_values, requests);
+  wait_sleeping(requests);
 }
 
 void recv(InterfaceData& data, MPI_Comm comm, int source, int tag_ids, int tag_values) {
@@ -61,8 +61,11 @@ void recv(InterfaceData& data, MPI_Comm comm, int source, int tag_ids, int tag_v
 }
 
 void bcast(InterfaceData& data, int root, MPI_Comm comm) {
-  MPI_Bcast(data.ids().data(), mpi_count(data.size()), MPI_INT64_T, root, comm);
-  MPI_Bcast(data.values().data(), mpi_count(data.values().size()), MPI_DOUBLE, root, comm);
+  MPI_Request requests[2];
+  MPI_Ibcast(data.ids().data(), mpi_count(data.size()), MPI_INT64_T, root, comm, &requests[0]);
+  MPI_Ibcast(data.values().data(), mpi_count(data.values().size()), MPI_DOUBLE, root, comm,
+             &requests[1]);
+  wait_sleeping(requests);
 }
 
 }  // namespace fsi::data_plane

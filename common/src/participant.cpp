@@ -20,7 +20,10 @@ struct GroupMessage {
 void broadcast(GroupMessage& m, MPI_Comm comm, int rank) {
   long long n = m.failed ? -static_cast<long long>(m.bytes.size()) - 1
                          : static_cast<long long>(m.bytes.size());
-  data_plane::bcast_sleeping(&n, 1, MPI_LONG_LONG, 0, comm);
+  // Ranks > 0 may wait here for a long time (the other participant computes): sleep up to
+  // 10 ms between tests, so an idle rank costs ~0.2 % CPU.
+  using std::chrono::microseconds;
+  data_plane::bcast_sleeping(&n, 1, MPI_LONG_LONG, 0, comm, microseconds(50), microseconds(10000));
   if (rank != 0) {
     m.failed = n < 0;
     m.bytes.resize(static_cast<std::size_t>(n < 0 ? -n - 1 : n));
@@ -318,7 +321,11 @@ void Participant::done(const DoneReport& report, const InterfaceData& local_part
         p.mpi_counts[r] = data_plane::mpi_count(p.counts[r] * per_point);
         p.mpi_displs[r] = data_plane::mpi_count(layout.point_offset[r] * per_point);
       }
-      MPI_Gatherv(send, n, type, recv, p.mpi_counts.data(), p.mpi_displs.data(), type, 0, p.local);
+      // One gather at a time: counts and displacements are reused between the calls.
+      MPI_Request request = MPI_REQUEST_NULL;
+      MPI_Igatherv(send, n, type, recv, p.mpi_counts.data(), p.mpi_displs.data(), type, 0, p.local,
+                   &request);
+      data_plane::wait_sleeping(std::span<MPI_Request>(&request, 1));
     };
     gather(local_part.ids().data(), data_plane::mpi_count(local_part.size()), MPI_INT64_T,
            p.outgoing_all.ids().data(), 1);

@@ -1,0 +1,2 @@
+add_executable(bench_runtime bench_runtime.cpp)
+target_link_libraries(bench_runtime PRIVATE fsi_common)
