@@ -7,3 +7,24 @@ set_tests_properties(solid_unit PROPERTIES LABELS "unit" TIMEOUT 120 ENVIRONMENT
 add_test(NAME solid_unit_np2 COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:test_solid_unit>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(solid_unit_np2 PROPERTIES LABELS "unit" TIMEOUT 180 ENVIRONMENT "${solid_mpi_env}")
+
+# fsi-solid command line: --check accepts a valid scene and rejects an unknown key; a short
+# run writes snapshots and a checkpoint; a restart from it reproduces the uninterrupted run's
+# last history row bit for bit (17 significant digits).
+set(solid_scene ${PROJECT_SOURCE_DIR}/configs/verification/solid_run.toml)
+set(solid_cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
+add_test(NAME solid_cli_check COMMAND fsi-solid ${solid_scene} --check)
+add_test(NAME solid_cli_unknown_key COMMAND fsi-solid ${solid_scene} --check --set solid.spacingg=1e-3)
+set_tests_properties(solid_cli_unknown_key PROPERTIES WILL_FAIL TRUE)
+add_test(NAME solid_cli_run_restart
+         COMMAND sh -c "rm -rf '${solid_cli_out}' && \
+$<TARGET_FILE:fsi-solid> '${solid_scene}' --out '${solid_cli_out}/a' --set solid.t_end=3e-4 \
+  --set solid.checkpoint_interval=2e-4 && \
+test -f '${solid_cli_out}/a/particles.xmf' && test -f '${solid_cli_out}/a/particles_000003.h5' && \
+$<TARGET_FILE:fsi-solid> '${solid_scene}' --out '${solid_cli_out}/b' --set solid.t_end=3e-4 \
+  --set solid.checkpoint_interval=2e-4 --set solid.restart='${solid_cli_out}/a/checkpoint.bin' && \
+tail -n 1 '${solid_cli_out}/a/history.csv' > '${solid_cli_out}/a.last' && \
+tail -n 1 '${solid_cli_out}/b/history.csv' > '${solid_cli_out}/b.last' && \
+cmp '${solid_cli_out}/a.last' '${solid_cli_out}/b.last'")
+set_tests_properties(solid_cli_check solid_cli_unknown_key solid_cli_run_restart PROPERTIES
+                     LABELS "unit" TIMEOUT 60 ENVIRONMENT "${solid_mpi_env}")
