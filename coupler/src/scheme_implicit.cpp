@@ -58,6 +58,9 @@ class ImplicitScheme final : public CouplingScheme {
       throw UserError("coupling.convergence: set an absolute or a relative residual limit > 0");
     if (c.absolute_limit < 0.0 || c.relative_limit < 0.0)
       throw UserError("coupling.convergence: residual limits must be >= 0");
+    if (s.extrapolation != 0 && s.extrapolation != 1)
+      throw UserError("coupling.extrapolation must be 0 (last values) or 1 (linear), got " +
+                      std::to_string(s.extrapolation));
     if (c.min_iterations < 1 || c.max_iterations < c.min_iterations)
       throw UserError("coupling.convergence: need 1 <= min_iterations <= max_iterations (got " +
                       std::to_string(c.min_iterations) + " and " +
@@ -69,8 +72,14 @@ class ImplicitScheme final : public CouplingScheme {
  protected:
   void advance(const WindowRequest& r1, const WindowRequest& r2, WindowStats& stats) override {
     const ConvergenceCriteria& crit = settings_.convergence;
-    in_second_ = last_second_;  // constant extrapolation of the last accepted values
+    in_second_ = last_second_;  // initial guess: the last accepted values ...
     in_first_ = last_first_;
+    const double span = r1.t1 - r1.t0;
+    if (settings_.extrapolation == 1 && has_previous_) {  // ... or linear extrapolation
+      const double ratio = span / previous_span_;
+      extrapolate(previous_second_, last_second_, ratio, in_second_);
+      if (!serial_) extrapolate(previous_first_, last_first_, ratio, in_first_);
+    }
     for (int k = 0;; ++k) {
       if (k == 0) check_accelerated_fields();
       WindowRequest q1 = r1;
@@ -103,11 +112,11 @@ class ImplicitScheme final : public CouplingScheme {
           converged = converged && vf.satisfied;
         }
       }
-      if (converged) return accept();
+      if (converged) return accept(span);
       if (k + 1 >= crit.max_iterations) {
         if (!settings_.continue_unconverged) fail(q1, vs, vf, layout_ok);
         stats.converged = false;
-        return accept();
+        return accept(span);
       }
       if (!layout_ok) {  // a point set changed: start the iteration afresh from the new data
         acceleration_ = make_acceleration(settings_.acceleration);
@@ -126,6 +135,10 @@ class ImplicitScheme final : public CouplingScheme {
     bytes::put_string(out, acceleration_->save());
     bytes::put_vector(out, scales_);
     bytes::put_vector(out, largest_rms_);
+    bytes::put<std::uint8_t>(out, has_previous_ ? 1 : 0);
+    bytes::put(out, previous_span_);
+    append_bytes(previous_second_, out);
+    append_bytes(previous_first_, out);
     return out;
   }
   void load_extra(const std::string& in) override {
@@ -133,6 +146,10 @@ class ImplicitScheme final : public CouplingScheme {
     acceleration_->load(bytes::get_string(in, off));
     scales_ = bytes::get_vector<double>(in, off);
     largest_rms_ = bytes::get_vector<double>(in, off);
+    has_previous_ = bytes::get<std::uint8_t>(in, off) != 0;
+    previous_span_ = bytes::get<double>(in, off);
+    previous_second_ = read_bytes(in, off);
+    previous_first_ = read_bytes(in, off);
   }
 
  private:
@@ -242,7 +259,27 @@ class ImplicitScheme final : public CouplingScheme {
     if (changed) acceleration_->rescale(factor_);
   }
 
-  void accept() {
+  // Linear extrapolation of the accelerated fields over the next window (ratio = its size over
+  // the last one's); fields whose point set changed keep the last values.
+  void extrapolate(const InterfaceData& previous, const InterfaceData& last, double ratio,
+                   InterfaceData& guess) const {
+    if (!same_layout(previous, last)) return;
+    for (std::size_t f = 0; f < last.fields.size(); ++f) {
+      if (!accelerated_(last.fields[f].name)) continue;
+      const auto& a = previous.fields[f].values;
+      const auto& b = last.fields[f].values;
+      auto& g = guess.fields[f].values;
+      for (std::size_t i = 0; i < b.size(); ++i) g[i] = b[i] + ratio * (b[i] - a[i]);
+    }
+  }
+
+  void accept(double span) {
+    if (settings_.extrapolation == 1) {  // copies reuse capacity: no allocation
+      previous_second_ = last_second_;
+      previous_first_ = last_first_;
+      previous_span_ = span;
+      has_previous_ = true;
+    }
     acceleration_->window_done();
     std::swap(last_first_, out_first_);
     std::swap(last_second_, out_second_);
@@ -297,6 +334,9 @@ class ImplicitScheme final : public CouplingScheme {
   std::vector<double> scales_;            // per accelerated field (0 = not set yet)
   std::vector<double> largest_rms_;       // per accelerated field, over the run
   std::vector<double> factor_;            // per value: old scale / new scale
+  InterfaceData previous_first_, previous_second_;  // accepted values one window before last
+  double previous_span_ = 0.0;                       // size of the last window
+  bool has_previous_ = false;
 };
 
 }  // namespace

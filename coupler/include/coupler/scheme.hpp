@@ -29,6 +29,9 @@ struct SchemeSettings {
   // checked for convergence); the others (e.g. marker normals and areas) pass through with
   // their latest values. Empty = all fields. A name no participant sends is a UserError.
   std::vector<std::string> accelerated_fields{};
+  // Implicit schemes: initial guess of a window's iteration. 0 = the last accepted values,
+  // 1 = linear extrapolation from the last two windows (fewer iterations for smooth data).
+  int extrapolation = 0;
   bool continue_unconverged = false;    // a window that reaches max_iterations unconverged:
                                         // false = throw ConvergenceError, true = accept, flag it
   double blowup_limit = 1e12;   // |interface value| above this is a blow-up (field's unit)

@@ -38,6 +38,7 @@ TEST(SchemeAlloc, WindowLoopAllocatesNothing) {
     for (const char* acc : {"constant", "aitken", "iqn-ils"}) {
       SchemeSettings s = implicit_settings(acc, 1e-10);
       s.acceleration.relaxation = 0.3;
+      s.extrapolation = std::string(acc) == "iqn-ils" ? 0 : 1;
       s.convergence.max_iterations = 300;
       OscillatorRun run(p, scheme, s);
       const double dt = 0.01;

@@ -32,12 +32,18 @@ TEST(SchemeOrder, ImplicitEqualsMonolithicTrapezoid) {
   const auto p = params();
   for (const char* scheme : {"serial-implicit", "parallel-implicit"}) {
     for (const char* acc : {"constant", "aitken", "iqn-ils"}) {
-      for (int n : {40, 80}) {
-        const auto r = run_oscillator(p, scheme, implicit_settings(acc), kT, n);
-        const auto m = oscillator_trapezoid(p, kT, n);
-        EXPECT_NEAR(r.state.x[0], m.x[0], 1e-10) << scheme << " " << acc << " " << n;
-        EXPECT_NEAR(r.state.x[1], m.x[1], 1e-10) << scheme << " " << acc << " " << n;
-        EXPECT_NEAR(r.state.v[0], m.v[0], 1e-10) << scheme << " " << acc << " " << n;
+      for (int extrapolation : {0, 1}) {
+        for (int n : {40, 80}) {
+          SchemeSettings s = implicit_settings(acc);
+          s.extrapolation = extrapolation;
+          const auto r = run_oscillator(p, scheme, s, kT, n);
+          const auto m = oscillator_trapezoid(p, kT, n);
+          const std::string what = std::string(scheme) + " " + acc + " extrapolation " +
+                                   std::to_string(extrapolation) + " n " + std::to_string(n);
+          EXPECT_NEAR(r.state.x[0], m.x[0], 1e-10) << what;
+          EXPECT_NEAR(r.state.x[1], m.x[1], 1e-10) << what;
+          EXPECT_NEAR(r.state.v[0], m.v[0], 1e-10) << what;
+        }
       }
     }
   }

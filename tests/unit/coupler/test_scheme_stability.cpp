@@ -133,3 +133,29 @@ TEST(SchemeStability, DivergingIterationIsBlowUp) {
   s.convergence.max_iterations = 100;
   EXPECT_THROW(run_oscillator(stiff(), "serial-implicit", s, kT, kWindows), fsi::BlowUpError);
 }
+
+// Linear extrapolation of the initial guess starts each window O(dt^2) closer to the fixed
+// point than the last values (O(dt)): constant relaxation (linear convergence) needs fewer
+// iterations. Aitken and IQN-ILS solve this scalar linear fixed point exactly after one secant
+// step whatever the start, so their counts must simply not grow.
+TEST(SchemeStability, ExtrapolationSavesIterations) {
+  auto p = stiff();
+  p.m1 = 0.1;
+  for (const char* acc : {"constant", "aitken", "iqn-ils"}) {
+    double it[2] = {0, 0};
+    for (int e : {0, 1}) {
+      SchemeSettings s = implicit_settings(acc, 1e-8);
+      s.acceleration.relaxation = 0.5;
+      s.convergence.max_iterations = 500;
+      s.extrapolation = e;
+      it[e] = mean_iterations(run_oscillator(p, "serial-implicit", s, kT, 4 * kWindows));
+    }
+    std::printf("serial-implicit %-8s mean iterations: extrapolation 0: %.2f, 1: %.2f\n", acc,
+                it[0], it[1]);
+    if (std::string(acc) == "constant") {
+      EXPECT_LT(it[1], it[0]) << acc;
+    } else {
+      EXPECT_LE(it[1], it[0]) << acc;
+    }
+  }
+}

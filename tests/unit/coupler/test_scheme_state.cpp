@@ -63,6 +63,7 @@ TEST(SchemeState, RestartFromCheckpointIsBitwiseIdentical) {
   for (const char* scheme : {"serial-implicit", "parallel-implicit", "serial-explicit"}) {
     for (const char* acc : {"iqn-ils", "aitken"}) {
       SchemeSettings s = implicit_settings(acc, 1e-9);
+      s.extrapolation = std::string(acc) == "aitken" ? 1 : 0;
       OscillatorRun whole(p, scheme, s);
       std::vector<WindowStats> ref;
       for (int w = 0; w < 2 * n; ++w)
