@@ -122,6 +122,12 @@ case "$CASE" in
     [ "$(rc coupler)" = 0 ] && [ "$(rc a)" = 0 ] || fail "run did not complete after the bad peers"
     [ "$(grep -c refused "$DIR/coupler.out")" -ge 5 ] || fail "coupler did not log each refusal"
     ;;
+  standalone)
+    # No coupler and no endpoint: the participant runs on its own and says so.
+    env -u FSI_ENDPOINT $MPIRUN --oversubscribe -np 2 $ECHO --fsi-name=a > "$DIR/all.out" 2>&1 ||
+      fail "standalone participant exited non-zero"
+    grep -q "standalone" "$DIR/all.out" || fail "participant did not report standalone mode"
+    ;;
   *) fail "unknown case" ;;
 esac
 echo "PASS ($CASE)"
