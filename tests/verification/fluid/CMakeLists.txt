@@ -26,3 +26,5 @@ fluid_verify_case(fluid_verify_channel_inout developing 1 60 "verification")
 fluid_verify_case(fluid_verify_divergence divergence 1 60 "verification")
 fluid_verify_case(fluid_verify_decomposition decomposition 4 120 "verification")
 fluid_verify_case(fluid_verify_implicit implicit 1 60 "verification")
+# Run time against error sweep (tools/plot_fluid_sweep.py plots its fluid_sweep.csv): ~45 s.
+fluid_verify_case(fluid_verify_sweep sweep 1 900 "verification;slow")

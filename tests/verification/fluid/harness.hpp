@@ -48,5 +48,6 @@ int developing(const Context& ctx);
 int divergence_free(const Context& ctx);
 int decomposition(const Context& ctx);
 int implicit_diffusion(const Context& ctx);
+int sweep(const Context& ctx);
 
 }  // namespace fsi::fluid::verify
