@@ -61,7 +61,9 @@ cmd_demo() {
   ensure_built
   local out="$ROOT/out/demo"
   /usr/bin/python3 "$ROOT/tools/fsi_run.py" --bin "$BUILD/bin" "$ROOT/configs/demo.toml" --out "$out" --force
-  /usr/bin/python3 "$ROOT/tools/plot_oscillator.py" "$out/trajectory.csv" "$out/oscillator.png"
+  /usr/bin/python3 "$ROOT/tools/oscillator_trajectory.py" "$out"
+  /usr/bin/python3 "$ROOT/tools/plot_oscillator.py" "$out/trajectory.csv" -o "$out/oscillator.png" \
+    --title "poroFSI demo: partitioned oscillator, serial-implicit + IQN-ILS"
   echo "demo: plot written to $out/oscillator.png"
 }
 
