@@ -27,7 +27,17 @@ LaunchPlan check_scene(fsi::config::Scene& scene) {
     parse_field_specs(p.strings("sends"));
     plan.participants.push_back({name, p.string("program"), std::to_string(p.integer("ranks")), p.string("role")});
   }
-  if (names.empty()) throw UserError(scene.file() + ": no [[participant]] given");
+  if (names.empty()) {
+    // A single-solver scene may leave [[participant]] out: [fluid] alone runs fsi-fluid, [solid]
+    // alone fsi-solid.
+    const bool fluid = scene.has("fluid"), solid = scene.has("solid");
+    if (fluid == solid || has_coupling)
+      throw UserError(scene.file() + ": no [[participant]] given (only a scene with just [fluid] or just [solid] "
+                                     "may leave it out)");
+    const std::string name = fluid ? "fluid" : "solid";
+    names.push_back(name);
+    plan.participants.push_back({name, "fsi-" + name, "1", name});
+  }
   owned.insert(owned.end(), names.begin(), names.end());
   plan.launch = scene.table("run").string("launch");
   plan.standalone = names.size() == 1 && !has_coupling;
