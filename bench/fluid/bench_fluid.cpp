@@ -85,6 +85,13 @@ int main(int argc, char** argv) {
     std::printf("fluid_%s_ns_per_cell_step%s: %.1f ns\n", name, suffix, ns);
     std::printf("fluid_%s_dt%s: %.4g s\n", name, suffix, dt);
     std::printf("fluid_%s_wall_per_sim_second%s: %.4g s\n", name, suffix, wall / steps / dt);
+    // Stage breakdown over all steps (warm-up included), per cell-step.
+    const auto& t = d.stepper().timers();
+    const double per = 1e9 / (double(d.grid().cells_global()) * (steps + 1));
+    std::printf("fluid_%s_momentum_ns%s: %.1f ns\n", name, suffix, t.momentum.seconds() * per);
+    std::printf("fluid_%s_helmholtz_ns%s: %.1f ns\n", name, suffix, t.helmholtz.seconds() * per);
+    std::printf("fluid_%s_poisson_ns%s: %.1f ns\n", name, suffix, t.poisson.seconds() * per);
+    std::printf("fluid_%s_halo_bc_ns%s: %.1f ns\n", name, suffix, t.boundary.seconds() * per);
   }
   }
   MPI_Finalize();

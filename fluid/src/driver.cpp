@@ -70,7 +70,7 @@ void FluidDriver::prepare(const std::filesystem::path& restart) {
                                    "flow_rate", "pressure_drop"},
           !restart.empty() && std::filesystem::exists(out_dir_ / "history.csv"));
     fields_ = std::make_unique<FieldOutput>(grid_, comm(), out_dir_);
-    if (restart.empty()) history_row();
+    if (restart.empty()) history_row(0.0);
   }
   check_fixed_dt();
 }
@@ -135,10 +135,16 @@ void FluidDriver::guard() const {
   throw BlowUpError(m.str());
 }
 
-void FluidDriver::history_row() {
+void FluidDriver::history_row(double dt) {
   if (!history_) return;
-  history_->row({double(state_.step), state_.time, 0.0, diag_.kinetic_energy, diag_.max_divergence,
-                 diag_.flow_rate, diag_.pressure_drop});
+  row_[0] = double(state_.step);
+  row_[1] = state_.time;
+  row_[2] = dt;
+  row_[3] = diag_.kinetic_energy;
+  row_[4] = diag_.max_divergence;
+  row_[5] = diag_.flow_rate;
+  row_[6] = diag_.pressure_drop;
+  history_->row(row_);
 }
 
 void FluidDriver::advance(double dt) {
@@ -147,9 +153,7 @@ void FluidDriver::advance(double dt) {
   step_seconds_ += wall_seconds() - t0;
   diag_ = diagnose(state_, grid_, config_.bc, config_.settings, comm());
   guard();
-  if (history_ && state_.step % config_.history_every == 0)
-    history_->row({double(state_.step), state_.time, dt, diag_.kinetic_energy, diag_.max_divergence,
-                   diag_.flow_rate, diag_.pressure_drop});
+  if (state_.step % config_.history_every == 0) history_row(dt);
   if (out_dir_.empty()) return;
   if (config_.fields_every > 0 && state_.step % config_.fields_every == 0) fields_->write(state_);
   if (config_.checkpoint_every > 0 && state_.step % config_.checkpoint_every == 0)

@@ -34,13 +34,17 @@ Stepper::Stepper(const Decomposition& decomp, const Grid& grid, const BoundaryCo
 Stepper::~Stepper() = default;
 
 void Stepper::fill_velocity_ghosts(Velocity& vel) const {
+  timers_.boundary.start();
   for (int c = 0; c < 3; ++c) halo_->exchange(vel[c]);
   bounds_.velocity(vel);
+  timers_.boundary.stop();
 }
 
 void Stepper::fill_pressure_ghosts(Field& p) const {
+  timers_.boundary.start();
   halo_->exchange(p);
   bounds_.pressure(p);
+  timers_.boundary.stop();
 }
 
 void Stepper::step(FluidState& s, double dt) {
@@ -63,6 +67,7 @@ void Stepper::step(FluidState& s, double dt) {
 
 void Stepper::predictor(FluidState& s, int r, double dt) {
   const bool implicit = settings_.diffusion == Diffusion::Implicit;
+  timers_.momentum.start();
   momentum_rhs(s.vel, settings_.nu, !implicit, grid_, rhs_);
   // Convective outflow: ∂u/∂t + U_b ∂u/∂x = 0 on the outflow face replaces the momentum rhs.
   for (int d = 0; d < 3; ++d) {
@@ -95,10 +100,17 @@ void Stepper::predictor(FluidState& s, int r, double dt) {
       rk_increment(rhs_[c], rhs_old_[c], s.p, c, a, b, g, source, s.vel[c], true);
     } else {
       rk_increment(rhs_[c], rhs_old_[c], s.p, c, a, b, g, source, work_, false);
+      timers_.momentum.stop();
+      timers_.helmholtz.start();
       implicit_diffusion(s.vel[c], c, r, dt);
+      timers_.helmholtz.stop();
+      timers_.momentum.start();
     }
   }
+  timers_.momentum.stop();
+  timers_.boundary.start();
   bounds_.velocity(s.vel);
+  timers_.boundary.stop();
 }
 
 void Stepper::implicit_diffusion(Field& u, int c, int r, double dt) {
@@ -119,6 +131,7 @@ void Stepper::implicit_diffusion(Field& u, int c, int r, double dt) {
 }
 
 double Stepper::constrain_fluxes(Velocity& vel, int r, double dt) {
+  timers_.boundary.start();
   double shift = 0.0;
   if (flow_rate_) {
     const int f = settings_.flow_dir;
@@ -134,6 +147,7 @@ double Stepper::constrain_fluxes(Velocity& vel, int r, double dt) {
   }
   if (bounds_.conditions().outflow_flux_correction && bounds_.conditions().has_outflow())
     correct_outflow_flux(vel, bounds_.conditions(), grid_, comm_);
+  timers_.boundary.stop();
   return shift;
 }
 
@@ -148,16 +162,22 @@ void Stepper::make_solenoidal(Velocity& vel) {
 
 void Stepper::projection(FluidState& s, int r, double dt) {
   const double dt_sub = Rk3::gamma[r] * dt;
+  timers_.boundary.start();
   for (int c = 0; c < 3; ++c) halo_->exchange(s.vel[c]);  // low faces of periodic directions
+  timers_.boundary.stop();
+  timers_.poisson.start();
   divergence(s.vel, grid_, phi_);
   const double scale = settings_.rho / dt_sub;
   for (auto& x : phi_.span()) x *= scale;
   pressure_solver_->solve_poisson(phi_);
+  timers_.poisson.stop();
   fill_pressure_ghosts(phi_);
+  timers_.poisson.start();
   subtract_gradient(phi_, dt_sub / settings_.rho, grid_, s.vel);
   double* p = s.p.data();
   const double* f = phi_.data();
   for (std::size_t i = 0; i < s.p.size(); ++i) p[i] += f[i];
+  timers_.poisson.stop();
   fill_velocity_ghosts(s.vel);
 }
 

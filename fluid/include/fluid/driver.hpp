@@ -53,7 +53,7 @@ class FluidDriver {
  private:
   void check_fixed_dt() const;
   void guard() const;
-  void history_row();
+  void history_row(double dt);
 
   RunConfig config_;
   std::filesystem::path out_dir_;
@@ -67,6 +67,7 @@ class FluidDriver {
   int rank_ = 0;
   double step_seconds_ = 0.0;
   std::filesystem::path last_checkpoint_;
+  std::vector<double> row_ = std::vector<double>(7);  // history row, reused (no allocation per step)
 };
 
 }  // namespace fsi::fluid

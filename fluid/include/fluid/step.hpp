@@ -12,6 +12,7 @@
 #include "fluid/grid.hpp"
 #include "fluid/settings.hpp"
 #include "fluid/state.hpp"
+#include "fsi/timer.hpp"
 
 namespace fsi::fluid {
 
@@ -35,6 +36,14 @@ struct Rk3 {
   static constexpr std::array<double, 3> gamma{8.0 / 15.0, 2.0 / 15.0, 1.0 / 3.0};
 };
 
+// Wall time per stage of the step, accumulated over the run (for the benchmark breakdown).
+struct StepTimers {
+  fsi::Stopwatch momentum;   // advection/diffusion right-hand side and RK update
+  fsi::Stopwatch helmholtz;  // implicit diffusion solves
+  fsi::Stopwatch poisson;    // divergence, pressure solve, correction
+  fsi::Stopwatch boundary;   // halo exchanges and boundary conditions, flux constraints
+};
+
 class Stepper {
  public:
   Stepper(const Decomposition& decomp, const Grid& grid, const BoundaryConditions& bc,
@@ -55,6 +64,7 @@ class Stepper {
   const Grid& grid() const { return grid_; }
   const BoundaryUpdater& boundaries() const { return bounds_; }
   MPI_Comm comm() const { return comm_; }
+  const StepTimers& timers() const { return timers_; }
 
  private:
   void predictor(FluidState& s, int r, double dt);
@@ -75,6 +85,7 @@ class Stepper {
   Field work_;              // scratch (Laplacian)
   std::unique_ptr<FlowRateForcing> flow_rate_;
   ForcingHook* hook_ = nullptr;
+  mutable StepTimers timers_;
 };
 
 }  // namespace fsi::fluid
