@@ -1,5 +1,7 @@
 #include "fsi/control_channel.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -111,14 +113,14 @@ struct ControlChannel::Impl {
     const std::string inproc = "inproc://wake";
     wake_recv.bind(inproc);
     wake_send.connect(inproc);
-    if (!router) {
-      // A DEALER sees its one connection close the moment the coupler process ends (the
-      // kernel closes the socket): report that at once instead of after peer_timeout_s.
-      const std::string monitor_endpoint = "inproc://monitor";
-      if (zmq_socket_monitor(socket.handle(), monitor_endpoint.c_str(), ZMQ_EVENT_DISCONNECTED) == 0) {
-        monitor = zmq::socket_t(context, zmq::socket_type::pair);
-        monitor.connect(monitor_endpoint);
-      }
+    // A connection closes the moment the peer process ends (the kernel closes its socket).
+    // DEALER: its only peer is the coupler, which is then gone at once. ROUTER: the event does
+    // not say which peer, so it triggers an immediate heartbeat round; sending to a vanished
+    // peer fails with EHOSTUNREACH (ZMQ_ROUTER_MANDATORY), which names it.
+    const std::string monitor_endpoint = "inproc://monitor";
+    if (zmq_socket_monitor(socket.handle(), monitor_endpoint.c_str(), ZMQ_EVENT_DISCONNECTED) == 0) {
+      monitor = zmq::socket_t(context, zmq::socket_type::pair);
+      monitor.connect(monitor_endpoint);
     }
     io = std::thread([this] { run(); });
   }
@@ -178,11 +180,15 @@ struct ControlChannel::Impl {
     }
   }
 
-  void drain_monitor() {
+  // Returns true if a connection closed (ROUTER: probe the peers soon).
+  bool drain_monitor() {
+    bool any = false;
     for (;;) {
       zmq::message_t event, address;
-      if (!monitor.recv(event, zmq::recv_flags::dontwait)) return;
+      if (!monitor.recv(event, zmq::recv_flags::dontwait)) return any;
       if (event.more()) (void)monitor.recv(address);
+      any = true;
+      if (router) continue;
       {
         std::lock_guard lock(mutex);
         auto& state = peers[kCoupler];
@@ -209,6 +215,15 @@ struct ControlChannel::Impl {
       if (!socket.send(zmq::buffer(bytes), zmq::send_flags::dontwait))
         log(std::string("control queue full: dropped ") + messages::body_name(envelope));
     } catch (const zmq::error_t& e) {
+      if (router && e.num() == EHOSTUNREACH) {
+        {
+          std::lock_guard lock(mutex);
+          auto& state = peers[peer];
+          if (state.watched && state.closed.empty())
+            state.closed = "its control connection closed (the process ended)";
+        }
+        arrived.notify_all();
+      }
       if (!envelope.has_heartbeat())
         log(std::string("could not send ") + messages::body_name(envelope) + " to " +
             (router ? "peer " + printable(peer) : "the coupler") + ": " + e.what());
@@ -255,7 +270,8 @@ struct ControlChannel::Impl {
     for (;;) {
       try {
         zmq::poll(items, item_count, std::chrono::milliseconds(100));
-        if (item_count == 3 && (items[2].revents & ZMQ_POLLIN)) drain_monitor();
+        if (item_count == 3 && (items[2].revents & ZMQ_POLLIN) && drain_monitor())
+          next_heartbeat = std::min(next_heartbeat, Clock::now() + std::chrono::milliseconds(20));
         if (items[0].revents & ZMQ_POLLIN) drain_socket();
         if (items[1].revents & ZMQ_POLLIN) {
           zmq::message_t m;
@@ -417,6 +433,12 @@ void ControlChannel::watch(const PeerId& peer) {
 void ControlChannel::unwatch(const PeerId& peer) {
   std::lock_guard lock(impl_->mutex);
   impl_->peers[peer].watched = false;
+}
+
+std::string ControlChannel::gone(const PeerId& peer) const {
+  std::lock_guard lock(impl_->mutex);
+  const auto it = impl_->peers.find(peer);
+  return it == impl_->peers.end() || !it->second.watched ? std::string() : it->second.closed;
 }
 
 double ControlChannel::silence_s(const PeerId& peer) const {

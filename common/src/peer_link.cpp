@@ -107,13 +107,19 @@ Received CouplerTransport::Impl::wait_for(const PeerId& peer, const std::string&
                v1::Error::KIND_PROTOCOL);
       }
     }
+    // Every registered participant is checked, not only `peer`, so a death is reported early;
+    // one whose reply is already stashed may have exited legitimately (after Stop).
     for (const auto& [id, link] : by_peer) {
+      if (id != peer && !stash[id].empty()) continue;
+      const std::string during = id == peer ? " while the coupler waited for " + what : "";
+      const std::string gone = channel->gone(id);
+      if (!gone.empty())
+        throw PeerFailure("participant '" + link->name() + "' died: " + gone + during);
       const double silent = channel->silence_s(id);
       if (silent > options.peer_timeout_s)
         throw PeerFailure("participant '" + link->name() + "' died or hangs: no message for " +
                           std::to_string(silent) + " s (peer timeout " +
-                          std::to_string(options.peer_timeout_s) + " s)" +
-                          (id == peer ? " while the coupler waited for " + what : ""));
+                          std::to_string(options.peer_timeout_s) + " s)" + during);
     }
   }
 }

@@ -88,6 +88,8 @@ class ControlChannel {
   void unwatch(const PeerId& peer);
   // Seconds since the last valid message from `peer` (0 if never watched).
   double silence_s(const PeerId& peer) const;
+  // Why a watched peer is known to be gone (its connection closed), or "".
+  std::string gone(const PeerId& peer) const;
 
   // While a Guard is alive, if `peer` goes silent for peer_timeout_s the I/O thread prints
   // "fsi: <name>: <peer_name> went silent ... while <what>" and calls std::_Exit(75).

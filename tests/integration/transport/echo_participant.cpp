@@ -2,6 +2,9 @@
 // the points it owns (point i belongs to rank i % size), plus a scalar field "rank".
 //   --mode=replicated|by-id   how it receives (by-id needs --points=N: ids 0..N-1)
 //   --die-at-window=K         rank 0 kills itself (SIGKILL) when Advance window K arrives
+//   --hang-at-window=K --pid-file=F   rank 0 writes its pid to F and stops itself (SIGSTOP)
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +33,8 @@ int run(int argc, char** argv) {
   const std::string mode = arg_value(argc, argv, "--mode", "replicated");
   const long die_at = std::stol(arg_value(argc, argv, "--die-at-window", "-1"));
   const long points = std::stol(arg_value(argc, argv, "--points", "0"));
+  const long hang_at = std::stol(arg_value(argc, argv, "--hang-at-window", "-1"));
+  const std::string pid_file = arg_value(argc, argv, "--pid-file", "");
   auto p = fsi::Participant::bootstrap(options);
   if (!p.coupled()) {
     if (p.rank() == 0) std::printf("echo %s: standalone, nothing to do\n", options.name.c_str());
@@ -59,6 +64,10 @@ int run(int argc, char** argv) {
     }
     const fsi::AdvanceCommand& a = c.advance;
     if (static_cast<long>(a.window) == die_at && rank == 0) std::raise(SIGKILL);
+    if (static_cast<long>(a.window) == hang_at && rank == 0) {
+      std::ofstream(pid_file) << ::getpid() << "\n";
+      std::raise(SIGSTOP);  // a hung process: alive, connected, silent
+    }
     saves += a.must_save() ? 1 : 0;
     restores += a.must_restore() ? 1 : 0;
     if (mode == "by-id")

@@ -93,6 +93,26 @@ case "$CASE" in
     [ "$(rc a)" != 0 ] || fail "participant a exited 0"
     within "$(endt b)" "$(endt a)" 10 || fail "participant a took more than 10 s"
     ;;
+  hang_participant_separate)
+    # b's rank 0 stops (SIGSTOP): still connected, but silent. The coupler must give up after
+    # its peer timeout and exit non-zero within 10 s; the others follow. The timeout is 4 s
+    # here (default 6 s) to leave margin for mpirun's teardown on a loaded machine.
+    start_server
+    bg_run coupler $(MS) -np 1 $COUPLER --fsi-endpoint=$EP --windows=100000 --fsi-peer-timeout=4
+    bg_run a $(MS) -np 1 $ECHO --fsi-endpoint=$EP --fsi-token=$TOKEN --fsi-name=a
+    bg_run b $(MS) -np 2 $ECHO --fsi-endpoint=$EP --fsi-token=$TOKEN --fsi-name=b \
+      --hang-at-window=3 --pid-file="$DIR/hung.pid"
+    for _ in $(seq 300); do [ -s "$DIR/hung.pid" ] && break; sleep 0.1; done
+    [ -s "$DIR/hung.pid" ] || fail "b did not hang"
+    t_hang=$(now)
+    wait_for coupler 15; wait_for a 15
+    kill -KILL "$(cat "$DIR/hung.pid")" 2>/dev/null
+    wait_for b 15
+    [ "$(rc coupler)" != 0 ] || fail "coupler exited 0 after a participant hung"
+    within "$t_hang" "$(endt coupler)" 10 || fail "coupler took more than 10 s to notice"
+    grep -q "participant 'b' died or hangs: no message for" "$DIR/coupler.out" || fail "no clear message naming 'b'"
+    [ "$(rc a)" != 0 ] || fail "participant a exited 0"
+    ;;
   kill_coupler_separate)
     start_server
     bg_run coupler $(MS) -np 1 $COUPLER --fsi-endpoint=$EP --windows=100000 --die-at-window=3

@@ -60,10 +60,39 @@ TEST(ControlChannel, RoundTripWithSequenceAndToken) {
 }
 
 TEST(ControlChannel, SilentPeerIsDeclaredDeadAfterTheTimeout) {
+  // A raw DEALER says Hello and then stays connected but silent (a hung process): no
+  // heartbeats, so after peer_timeout_s the coupler's wait throws.
   auto coupler = fsi::ControlChannel::bind(endpoint("silent"), options(0.6));
+  zmq::context_t context(1);
+  zmq::socket_t raw(context, zmq::socket_type::dealer);
+  raw.set(zmq::sockopt::linger, 0);
+  raw.connect(endpoint("silent"));
+  fsi::v1::Envelope e;
+  e.set_protocol_version(fsi::kProtocolVersion);
+  e.set_run_token("token");
+  e.set_seq(1);
+  e.mutable_hello()->set_name("fluid");
+  raw.send(zmq::buffer(e.SerializeAsString()));
+  auto r = coupler.receive("", 2000ms);
+  ASSERT_TRUE(r);
+  coupler.watch(r->peer);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    coupler.receive_from(r->peer, "participant 'fluid'", "Done");
+    FAIL() << "expected PeerFailure";
+  } catch (const fsi::PeerFailure& f) {
+    EXPECT_NE(std::string(f.what()).find("no message for"), std::string::npos) << f.what();
+  }
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_GT(waited, 0.55);
+  EXPECT_LT(waited, 2.0);
+}
+
+TEST(ControlChannel, VanishedParticipantIsNoticedBeforeTheTimeout) {
+  auto coupler = fsi::ControlChannel::bind(endpoint("vanish"), options(30.0));
   fsi::PeerId peer;
   {
-    auto participant = fsi::ControlChannel::connect(endpoint("silent"), options(0.6));
+    auto participant = fsi::ControlChannel::connect(endpoint("vanish"), options(30.0));
     fsi::v1::Envelope h;
     h.mutable_hello()->set_name("fluid");
     participant.send(fsi::kCoupler, h);
@@ -71,12 +100,12 @@ TEST(ControlChannel, SilentPeerIsDeclaredDeadAfterTheTimeout) {
     ASSERT_TRUE(r);
     peer = r->peer;
     coupler.watch(peer);
-  }  // the participant goes away: no more heartbeats
+  }  // the participant's socket closes, as when its process ends
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_THROW(coupler.receive_from(peer, "participant 'fluid'", "Done"), fsi::PeerFailure);
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_GT(waited, 0.3);
-  EXPECT_LT(waited, 2.0);
+  EXPECT_LT(waited, 5.0);  // far below the 30 s peer timeout
+  EXPECT_NE(coupler.gone(peer), "");
 }
 
 TEST(ControlChannel, ParticipantNoticesAClosedConnectionAtOnce) {
