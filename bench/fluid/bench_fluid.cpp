@@ -74,7 +74,9 @@ int main(int argc, char** argv) {
   d.advance(dt);  // warm-up (first touch, FFTW wisdom in cache)
   MPI_Barrier(MPI_COMM_WORLD);
   const double t0 = fsi::wall_seconds();
+  const double c0 = fsi::process_cpu_seconds();
   for (int s = 0; s < steps; ++s) d.advance(d.next_dt());
+  const double cpu = fsi::process_cpu_seconds() - c0;
   MPI_Barrier(MPI_COMM_WORLD);
   const double wall = fsi::wall_seconds() - t0;
   if (rank == 0) {
@@ -83,6 +85,9 @@ int main(int argc, char** argv) {
     if (size > 1) std::snprintf(suffix, sizeof suffix, "_%dranks", size);
     const char* name = which.c_str();
     std::printf("fluid_%s_ns_per_cell_step%s: %.1f ns\n", name, suffix, ns);
+    // CPU time of rank 0: on a shared machine, the wall time without the time slices others took.
+    std::printf("fluid_%s_cpu_ns_per_cell_step%s: %.1f ns\n", name, suffix,
+                1e9 * cpu / (double(d.grid().cells_global()) * steps));
     std::printf("fluid_%s_dt%s: %.4g s\n", name, suffix, dt);
     std::printf("fluid_%s_wall_per_sim_second%s: %.4g s\n", name, suffix, wall / steps / dt);
     // Stage breakdown over all steps (warm-up included), per cell-step.

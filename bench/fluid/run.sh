@@ -7,7 +7,8 @@ bin="${FSI_BIN:?set FSI_BIN to the build bin directory}/bench_fluid"
 steps="${STEPS:-10}"
 export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-run() { mpirun --oversubscribe -np "$1" "$bin" "$2" "$steps"; }
+# yield_when_idle: a rank waiting in MPI gives its core away (the machine is shared).
+run() { mpirun --oversubscribe --mca mpi_yield_when_idle 1 -np "$1" "$bin" "$2" "$steps"; }
 fig() { awk -v k="$1" '$1 == k":" {print $2}'; }
 ch=$(run 1 channel); echo "$ch"
 io=$(run 1 inout); echo "$io"
