@@ -393,7 +393,7 @@ void CouplerTransport::stop_all(const std::string& reason) {
 
 void CouplerTransport::abort_all(const std::string& message) {
   for (auto& l : impl_->links) {
-    if (l->impl_->stopped) continue;
+    if (l->impl_->stopped || !impl_->channel->gone(l->impl_->id).empty()) continue;
     v1::Envelope e;
     e.mutable_error()->set_message(message);
     e.mutable_error()->set_kind(v1::Error::KIND_INTERNAL);

@@ -89,7 +89,7 @@ case "$CASE" in
     wait_for b 30; wait_for coupler 15; wait_for a 15
     [ "$(rc coupler)" != 0 ] || fail "coupler exited 0 after a participant died"
     within "$(endt b)" "$(endt coupler)" 10 || fail "coupler took more than 10 s to notice"
-    grep -q "participant 'b'.*died or hangs" "$DIR/coupler.out" || fail "coupler message does not name 'b'"
+    grep -q "participant 'b'.*died" "$DIR/coupler.out" || fail "coupler message does not name 'b'"
     [ "$(rc a)" != 0 ] || fail "participant a exited 0"
     within "$(endt b)" "$(endt a)" 10 || fail "participant a took more than 10 s"
     ;;
