@@ -4,6 +4,9 @@ file(GLOB fsi_solid_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.
 add_library(fsi_solid STATIC ${fsi_solid_sources})
 target_include_directories(fsi_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fsi_solid PUBLIC MPI::MPI_CXX Eigen3::Eigen fsi_common ${HDF5_C_LIBRARIES})
+# Bond loops: `omp simd` reductions (no threads, no fast-math) and sqrt without errno so the
+# loops vectorise; results stay deterministic (fixed lane order per bond row).
+target_compile_options(fsi_solid PRIVATE -fopenmp-simd -fno-math-errno)
 
 add_executable(fsi-solid app/main.cpp)
 target_link_libraries(fsi-solid PRIVATE fsi_solid)

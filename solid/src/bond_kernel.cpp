@@ -31,25 +31,28 @@ BondPass bond_loop(SolidModel& m) {
   const std::int32_t n = m.n_own;
   for (std::int32_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], zi = z[i];
-    double ax = 0.0, ay = 0.0, az = 0.0, intact = 0.0;
-    std::int32_t nb = 0;
-    double lw = 0.0;
-    const std::int64_t b1 = row[i + 1];
-    for (std::int64_t b = row[i]; b < b1; ++b) {
+    double ax = 0.0, ay = 0.0, az = 0.0, intact = 0.0, nb = 0.0, lw = 0.0;
+    const std::int64_t b0 = row[i], b1 = row[i + 1];
+    // SIMD over the row: the lane order of the reduction is fixed by the row, which is the same
+    // on every decomposition, so results stay decomposition-independent. The breaking check is
+    // a select (no branch): keep = 0 for a breakable bond (w > 0) stretched beyond s0.
+#pragma omp simd reduction(+ : ax, ay, az, intact, nb, lw)
+    for (std::int64_t b = b0; b < b1; ++b) {
       const std::int32_t j = nbr[b];
       const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double L = len[off[b]];
-      const double s = (r - L) * inv_len[off[b]];
-      float w = wb[b];
+      const std::uint16_t o = off[b];
+      const double L = len[o];
+      const double s = (r - L) * inv_len[o];
+      double w = double(wb[b]);
       if constexpr (Break) {
-        const bool brk = (w > 0.0f) & (s > s0);
-        nb += brk;
-        lw += brk ? L * double(w) : 0.0;
-        w = brk ? 0.0f : w;
-        wb[b] = w;
+        const double keep = (w > 0.0 && s > s0) ? 0.0 : 1.0;
+        nb += 1.0 - keep;
+        lw += (1.0 - keep) * L * w;
+        w *= keep;
+        wb[b] = float(w);
       }
-      const double aw = std::fabs(double(w));
+      const double aw = std::fabs(w);
       const double coef = aw * s / r;
       ax += coef * dx;
       ay += coef * dy;
@@ -60,7 +63,7 @@ BondPass bond_loop(SolidModel& m) {
     fy[i] = cV * ay;
     fz[i] = cV * az;
     damage[i] = wtot[i] > 0.0 ? 1.0 - intact / wtot[i] : 0.0;
-    broken += nb;
+    broken += std::int64_t(nb);
     broken_lw += lw;
   }
   BondPass pass;

@@ -89,15 +89,18 @@ void run(const Args& args, MPI_Comm comm) {
   if (rank == 0)
     history = std::make_unique<CsvWriter>(
         args.out / "history.csv",
-        std::vector<std::string>{"time", "step", "kinetic", "elastic", "fracture", "broken_bonds", "max_damage"});
+        std::vector<std::string>{"time", "step", "kinetic", "elastic", "fracture", "broken_bonds", "max_damage",
+                                 "stretch_max", "stretch_rms"});
   auto record = [&] {
     const Energies e = energies(model);
     double dmax = 0.0, g = 0.0;
     for (double d : model.damage) dmax = std::max(dmax, d);
     MPI_Allreduce(&dmax, &g, 1, MPI_DOUBLE, MPI_MAX, comm);
     const auto broken = model.global_broken_bonds();
+    const StretchStats st = stretch_stats(model);
     if (history)
-      history->row({model.time, double(model.step), e.kinetic, e.elastic, e.fracture, double(broken), g});
+      history->row({model.time, double(model.step), e.kinetic, e.elastic, e.fracture, double(broken), g, st.max,
+                    st.rms});
   };
   if (rank == 0)
     std::cout << "fsi-solid: " << model.lattice.size() << " particles, " << model.bonds.size()
@@ -123,6 +126,11 @@ void run(const Args& args, MPI_Comm comm) {
   if (rank == 0)
     std::cout << "fsi-solid: reached t = " << model.time << " s in " << model.step << " steps, "
               << wall.seconds() << " s wall\n";
+  const auto& tm = verlet.timers();
+  if (rank == 0)
+    std::cout << "fsi-solid: time breakdown (s): integrate " << tm.integrate.seconds() << ", exchange "
+              << tm.exchange.seconds() << ", bonds " << tm.bonds.seconds() << ", contact " << tm.contact.seconds()
+              << ", guard " << tm.guard.seconds() << "\n";
 }
 }  // namespace
 

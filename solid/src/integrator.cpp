@@ -31,11 +31,17 @@ void VelocityVerlet::set_external_force(std::span<const double> fx, std::span<co
 }
 
 void VelocityVerlet::compute_forces() {
+  timers_.exchange.start();
   m_.exchange_positions();
+  timers_.exchange.stop();
+  timers_.bonds.start();
   compute_bond_forces(m_);
+  timers_.bonds.stop();
   if (m_.params.contact) {
+    timers_.contact.start();
     if (contact_needs_rebuild(m_)) build_contact_list(m_);
     add_contact_forces(m_);
+    timers_.contact.stop();
   }
 }
 
@@ -48,6 +54,7 @@ void VelocityVerlet::step(double h) {
   double* __restrict vx = m.vx.data();
   double* __restrict vy = m.vy.data();
   double* __restrict vz = m.vz.data();
+  timers_.integrate.start();
   for (std::size_t i = 0; i < n; ++i) {
     switch (m.motion[i]) {
       case Motion::Free:
@@ -68,16 +75,22 @@ void VelocityVerlet::step(double h) {
     m.y[i] += h * vy[i];
     m.z[i] += h * vz[i];
   }
+  timers_.integrate.stop();
   compute_forces();
+  timers_.integrate.start();
   for (std::size_t i = 0; i < n; ++i) {
     if (m.motion[i] != Motion::Free) continue;
     vx[i] = (vx[i] + hh * inv_rho * (m.fx[i] + m.ex[i])) * damp2;
     vy[i] = (vy[i] + hh * inv_rho * (m.fy[i] + m.ey[i])) * damp2;
     vz[i] = (vz[i] + hh * inv_rho * (m.fz[i] + m.ez[i])) * damp2;
   }
+  timers_.integrate.stop();
   m.time += h;
   ++m.step;
-  check_blowup(h);
+  timers_.guard.start();
+  local_guard();
+  if (m.step % kGuardInterval == 0) check_blowup(h);
+  timers_.guard.stop();
 }
 
 long VelocityVerlet::advance(double t1) {
@@ -92,10 +105,11 @@ long VelocityVerlet::advance(double t1) {
     m_.time = t0 + double(s) * h;  // no drift of the window end
   }
   m_.time = t1;
+  check_blowup(h);  // every window ends checked
   return steps;
 }
 
-void VelocityVerlet::check_blowup(double h) const {
+void VelocityVerlet::local_guard() {
   double vmax2 = 0.0;
   bool finite = true;
   for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
@@ -103,6 +117,15 @@ void VelocityVerlet::check_blowup(double h) const {
     finite &= std::isfinite(v2) && std::isfinite(m_.x[i] + m_.y[i] + m_.z[i]);
     vmax2 = std::max(vmax2, v2);
   }
+  guard_vmax2_ = std::max(guard_vmax2_, vmax2);
+  guard_finite_ = guard_finite_ && finite;
+}
+
+void VelocityVerlet::check_blowup(double h) {
+  const double vmax2 = guard_vmax2_;
+  const bool finite = guard_finite_;
+  guard_vmax2_ = 0.0;
+  guard_finite_ = true;
   const double lim = m_.params.blowup_velocity * m_.params.spacing / h;
   int bad = (!finite || vmax2 > lim * lim) ? 1 : 0, any = 0;
   MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, m_.comm);

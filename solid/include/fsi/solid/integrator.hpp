@@ -6,9 +6,13 @@
 //   v^{n+1}   = (v^{n+1/2} + (h/2) a^{n+1}) / (1 + α h/2),   a = (f_bond + f_contact + f_ext)/ρ.
 // Clamped particles keep v = 0, prescribed ones move with their region's velocity.
 // advance(t1) takes ceil((t1 − t)/dt) equal substeps, so every window ends exactly at t1 — the
-// call the coupler makes once per coupling window. Each step ends with the blow-up guard:
-// a non-finite velocity or |v| h > blowup_velocity · Δ_s on any rank throws BlowUpError.
+// call the coupler makes once per coupling window. The blow-up guard checks every step
+// locally and agrees across ranks every kGuardInterval steps and at the end of each window:
+// a non-finite velocity or position or |v| h > blowup_velocity · Δ_s on any rank throws
+// BlowUpError (on every rank, at the same step).
 #include <span>
+
+#include "fsi/timer.hpp"
 
 namespace fsi::solid {
 
@@ -26,9 +30,21 @@ class VelocityVerlet {
   void set_external_force(std::span<const double> fx, std::span<const double> fy,
                           std::span<const double> fz);
 
+  // Wall time per stage (s): kicks + drift, ghost exchange, bond forces, contact, guard.
+  struct Timers {
+    Stopwatch integrate, exchange, bonds, contact, guard;
+  };
+  const Timers& timers() const { return timers_; }
+
+ static constexpr long kGuardInterval = 10;
+
  private:
-  void check_blowup(double h) const;
+  void local_guard();
+  void check_blowup(double h);
+  double guard_vmax2_ = 0.0;
+  bool guard_finite_ = true;
   SolidModel& m_;
+  Timers timers_;
 };
 
 }  // namespace fsi::solid
