@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
     std::printf("%s_wall: %.4g bonds/s\n", contact ? "solid_bonds_per_s_contact" : "solid_bonds_per_s",
                 double(nbg) * steps / wall);
     std::printf("solid_bytes_per_bond: %.3f B\n", model.bonds.bytes_per_bond());
+    const auto& t = verlet.timers();  // rank 0, wall time, whole run incl. warm-up
+    std::printf("solid_rank0_wall_breakdown: bonds %.3f exchange %.3f contact %.3f integrate %.3f guard %.3f s\n",
+                t.bonds.seconds(), t.exchange.seconds(), t.contact.seconds(), t.integrate.seconds(),
+                t.guard.seconds());
   }
   MPI_Finalize();
   return 0;

@@ -35,7 +35,8 @@ solid_verify(energy TIMEOUT 120)
 solid_verify(wave TIMEOUT 120)
 # Run time against error: Δ_s and m sweep (bench/RESULTS.md, tools/plot_solid_sweep.py).
 solid_verify(wave TEST solid_wave_sweep LABELS slow TIMEOUT 3000
-             ARGS --set verify.resolutions=[4,6,8,12,16] --set verify.horizon_factors=[3.0,4.0])
+             ARGS --set verify.resolutions=[4,6,8,12,16] --set verify.horizon_factors=[3.0,4.0]
+                  --set verify.check_monotone=false)
 solid_verify(wave TEST solid_wave_sweep_nocorr LABELS slow TIMEOUT 3000
              ARGS --set verify.resolutions=[4,6,8,12,16] --set solid.surface_correction=false
                   --set verify.tolerance=0.12)

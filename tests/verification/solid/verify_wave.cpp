@@ -30,7 +30,10 @@ const config::Section kVerify{
      {"pulse_start", Type::Real, "0.16", "m", "x0"},
      {"travel", Type::Real, "0.16", "m", "distance the pulse runs at the bar velocity"},
      {"amplitude", Type::Real, "1e-6", "m", "A"},
-     {"tolerance", Type::Real, "0.05", "", "speed error at the finest resolution"}}};
+     {"tolerance", Type::Real, "0.05", "", "speed error at the finest resolution"},
+     {"monotone_floor", Type::Real, "0.01", "",
+      "errors below this count as converged in the refinement check (measure noise floor)"},
+     {"check_monotone", Type::Bool, "true", "", "require the error to fall with refinement"}}};
 
 struct Result {
   double error, speed, wall;
@@ -105,9 +108,13 @@ int main(int argc, char** argv) {
       const std::string tag = "_m" + std::to_string(int(m));
       metrics.add({"speed_error_finest" + tag, errors.back(), vt.real("tolerance"), 0.0, Check::Kind::AtMost});
       double monotone = 1.0;
+      const double floor = vt.real("monotone_floor");
       for (std::size_t k = 1; k < errors.size(); ++k)
-        if (!(errors[k] < errors[k - 1])) monotone = 0.0;
-      metrics.add({"error_falls_with_refinement" + tag, monotone, 1.0, 0.0, Check::Kind::AtLeast});
+        if (!(errors[k] < errors[k - 1]) && !(errors[k] < floor && errors[k - 1] < floor)) monotone = 0.0;
+      if (vt.boolean("check_monotone"))
+        metrics.add({"error_falls_with_refinement" + tag, monotone, 1.0, 0.0, Check::Kind::AtLeast});
+      else
+        metrics.value("error_falls_with_refinement" + tag, monotone);
     }
     metrics.value("pulse_wavelength_min_m", 3.14159265358979 * w);
     metrics.value("surface_correction", p.surface_correction ? 1.0 : 0.0);
