@@ -1,0 +1,282 @@
+#include "fsi/solid/coupled_run.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "fsi/bootstrap.hpp"
+#include "fsi/config.hpp"
+#include "fsi/error.hpp"
+#include "fsi/output.hpp"
+#include "fsi/participant.hpp"
+#include "fsi/program_args.hpp"
+#include "fsi/solid/checkpoint.hpp"
+#include "fsi/solid/coupled_state.hpp"
+#include "fsi/solid/integrator.hpp"
+#include "fsi/solid/markers.hpp"
+#include "fsi/solid/model.hpp"
+#include "fsi/solid/particle_output.hpp"
+#include "fsi/solid/schema.hpp"
+#include "fsi/timer.hpp"
+
+namespace fsi::solid {
+
+namespace {
+namespace fs = std::filesystem;
+
+class CoupledSolid {
+ public:
+  CoupledSolid(SolidModel& model, fsi::Participant& link, std::string name, fs::path out)
+      : m_(model), verlet_(model), link_(link), name_(std::move(name)), out_(std::move(out)),
+        dt_own_(model.dt) {
+    const std::size_t n = std::size_t(model.n_own);
+    efx_.assign(n, 0.0);
+    efy_.assign(n, 0.0);
+    efz_.assign(n, 0.0);
+    update_markers(m_, markers_);
+  }
+
+  int serve() {
+    for (;;) {
+      const fsi::Command c = link_.next_command();
+      fsi::DoneReport report;
+      const double start = fsi::wall_seconds();
+      switch (c.kind) {
+        case fsi::CommandKind::Advance:
+          try {
+            advance(c.advance, report);
+          } catch (const fsi::BlowUpError& e) {
+            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::BlowUp);
+            return 3;
+          } catch (const fsi::UserError& e) {
+            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::User);
+            return 1;
+          }
+          report.compute_seconds = fsi::wall_seconds() - start;
+          link_.done(report, out_part_);
+          break;
+        case fsi::CommandKind::Checkpoint:
+          write_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
+          link_.done(report);
+          break;
+        case fsi::CommandKind::Restore:
+          read_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
+          m_.bonds_changed = true;
+          verlet_.compute_forces();
+          update_markers(m_, markers_);
+          link_.done(report);
+          break;
+        case fsi::CommandKind::Stop:
+          finish(report);
+          link_.done(report);
+          return 0;
+      }
+    }
+  }
+
+ private:
+  void advance(const fsi::AdvanceCommand& a, fsi::DoneReport& report) {
+    if (a.must_save()) snapshot_.save(m_);
+    if (a.must_restore()) {
+      snapshot_.restore(m_);
+      verlet_.compute_forces();
+      update_markers(m_, markers_);
+    }
+    link_.receive(loads_);
+    if (std::abs(m_.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)))
+      throw fsi::UserError("the solid is at t = " + std::to_string(m_.time) + " s but window " +
+                           std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) + " s");
+    m_.time = a.t0;
+    apply_loads();
+    m_.dt = a.max_dt > 0.0 ? std::min(dt_own_, a.max_dt) : dt_own_;
+    const long steps = verlet_.advance(a.t1);
+    m_.dt = dt_own_;
+    substeps_total_ += steps;
+    // A rebuilt marker set (bonds broke) no longer matches the tractions stored per marker.
+    if (update_markers(m_, markers_)) std::fill(traction_.begin(), traction_.end(), 0.0);
+    traction_.resize(3 * markers_.size());
+    fill_markers(a);
+    report.window = a.window;
+    report.iteration = a.iteration;
+    report.substeps = std::uint64_t(steps);
+    report.suggested_dt = 0.0;  // the solid sub-cycles inside any window
+  }
+
+  // F_h = t A_h / V_h on every owned marker with a traction in the incoming set (by id).
+  void apply_loads() {
+    std::fill(efx_.begin(), efx_.end(), 0.0);
+    std::fill(efy_.begin(), efy_.end(), 0.0);
+    std::fill(efz_.begin(), efz_.end(), 0.0);
+    const std::size_t nm = markers_.size();
+    traction_.resize(3 * nm);  // capacity kept across windows
+    std::fill(traction_.begin(), traction_.end(), 0.0);
+    loaded_ = 0;
+    force_ = {0.0, 0.0, 0.0};
+    if (loads_.size() > 0) {
+      const auto t = loads_.field("traction");
+      if (loads_.fields()[std::size_t(loads_.field_index("traction"))].components != 3)
+        throw fsi::UserError("fsi-solid expects \"traction:3\" from its partner");
+      index_.rebuild(loads_.ids());
+      const double inv_volume = 1.0 / m_.volume;
+      for (std::size_t k = 0; k < nm; ++k) {
+        const std::ptrdiff_t pos = index_.find(markers_.id[k]);
+        if (pos < 0) continue;
+        const auto i = std::size_t(markers_.particle[k]);
+        const auto p = std::size_t(pos);
+        for (int c = 0; c < 3; ++c) traction_[3 * k + std::size_t(c)] = t[3 * p + std::size_t(c)];
+        const double s = markers_.area[k] * inv_volume;
+        efx_[i] = t[3 * p] * s;
+        efy_[i] = t[3 * p + 1] * s;
+        efz_[i] = t[3 * p + 2] * s;
+        for (int c = 0; c < 3; ++c) force_[std::size_t(c)] += t[3 * p + std::size_t(c)] * markers_.area[k];
+        ++loaded_;
+      }
+    }
+    verlet_.set_external_force(efx_, efy_, efz_);
+  }
+
+  void fill_markers(const fsi::AdvanceCommand& a) {
+    if (out_part_.fields() != a.send_fields) out_part_.set_fields(a.send_fields);
+    const std::size_t n = markers_.size();
+    out_part_.resize(n);
+    out_part_.time = a.t1;
+    std::copy(markers_.id.begin(), markers_.id.end(), out_part_.ids().begin());
+    for (std::size_t f = 0; f < out_part_.fields().size(); ++f) {
+      const auto& spec = out_part_.fields()[f];
+      auto v = out_part_.field(f);
+      const std::vector<double>* src[3] = {nullptr, nullptr, nullptr};
+      if (spec.name == "position" && spec.components == 3) {
+        src[0] = &markers_.x, src[1] = &markers_.y, src[2] = &markers_.z;
+      } else if (spec.name == "velocity" && spec.components == 3) {
+        src[0] = &markers_.vx, src[1] = &markers_.vy, src[2] = &markers_.vz;
+      } else if (spec.name == "normal" && spec.components == 3) {
+        src[0] = &markers_.nx, src[1] = &markers_.ny, src[2] = &markers_.nz;
+      } else if (spec.name == "area" && spec.components == 1) {
+        std::copy(markers_.area.begin(), markers_.area.end(), v.begin());
+        continue;
+      } else {
+        throw fsi::UserError("fsi-solid sends position:3, velocity:3, normal:3 and area:1, not \"" + spec.name +
+                             ":" + std::to_string(spec.components) + "\"");
+      }
+      for (std::size_t k = 0; k < n; ++k)
+        for (int c = 0; c < 3; ++c) v[3 * k + std::size_t(c)] = (*src[c])[k];
+    }
+  }
+
+  void finish(fsi::DoneReport& report) {
+    // Force of the last window's tractions, max displacement, particles and the interface file.
+    const std::array<double, 4> local{force_[0], force_[1], force_[2], double(loaded_)};
+    std::array<double, 4> sum{};
+    MPI_Allreduce(local.data(), sum.data(), 4, MPI_DOUBLE, MPI_SUM, m_.comm);
+    double dmax = 0.0;
+    for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+      const double dx = m_.x[i] - m_.X0[i], dy = m_.y[i] - m_.Y0[i], dz = m_.z[i] - m_.Z0[i];
+      dmax = std::max(dmax, std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    double gmax = 0.0;
+    MPI_Allreduce(&dmax, &gmax, 1, MPI_DOUBLE, MPI_MAX, m_.comm);
+    unsigned long long nm = markers_.size(), gm = 0;
+    MPI_Allreduce(&nm, &gm, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, m_.comm);
+    report.metrics["force_x"] = sum[0];
+    report.metrics["force_y"] = sum[1];
+    report.metrics["force_z"] = sum[2];
+    report.metrics["markers_loaded"] = sum[3];
+    report.metrics["markers"] = double(gm);
+    report.metrics["max_displacement"] = gmax;
+    report.metrics["broken_bonds"] = double(m_.global_broken_bonds());
+    report.metrics["substeps_total"] = double(substeps_total_);
+    report.metrics["t_final"] = m_.time;
+    if (link_.rank() == 0) fs::create_directories(out_);
+    MPI_Barrier(m_.comm);
+    ParticleOutput output(m_, out_);
+    output.write();
+    write_interface();
+  }
+
+  // One CSV per rank: the owned markers with the tractions they received in the last window.
+  void write_interface() const {
+    std::ofstream f(out_ / ("interface_r" + std::to_string(link_.rank()) + ".csv"));
+    f.precision(17);
+    f << "id,x,y,z,nx,ny,nz,area,tx,ty,tz\n";
+    for (std::size_t k = 0; k < markers_.size(); ++k) {
+      f << markers_.id[k] << "," << markers_.x[k] << "," << markers_.y[k] << "," << markers_.z[k] << ","
+        << markers_.nx[k] << "," << markers_.ny[k] << "," << markers_.nz[k] << "," << markers_.area[k];
+      for (int c = 0; c < 3; ++c) f << "," << traction_[3 * k + std::size_t(c)];
+      f << "\n";
+    }
+    if (!f) throw fsi::UserError("cannot write " + (out_ / "interface.csv").string());
+  }
+
+  SolidModel& m_;
+  VelocityVerlet verlet_;
+  fsi::Participant& link_;
+  std::string name_;
+  fs::path out_;
+  double dt_own_;  // s, the model's own step (stable limit × safety, or the scene's)
+  SolidSnapshot snapshot_;
+  SurfaceMarkers markers_;
+  fsi::InterfaceData loads_, out_part_;
+  fsi::IdIndex index_;
+  std::vector<double> efx_, efy_, efz_;  // N/m^3, coupling force density per owned particle
+  std::vector<double> traction_;         // Pa, last received traction per marker (3 per marker)
+  std::array<double, 3> force_{};        // N, Σ t A over the owned markers of the last window
+  std::size_t loaded_ = 0;
+  long substeps_total_ = 0;
+};
+
+int serve(const fsi::ProgramArgs& args) {
+  auto scene = fsi::config::Scene::load(args.scene, args.overrides);
+  scene.validate(fsi::config::common_schema(), {"*"});
+  scene.validate(solid_schema(), {"*"});
+  const SolidParams params = params_from_scene(scene);
+  if (args.check) {
+    if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
+    return 0;
+  }
+  const std::string name = args.name.empty() ? "solid" : args.name;
+  int argc = 0;
+  char** argv = nullptr;
+  fsi::MpiSession mpi(argc, argv);
+  fsi::TransportOptions opt;
+  opt.name = name;
+  opt.role = "solid";
+  opt.apply_environment();
+  if (!args.launch.empty()) opt.launch = fsi::parse_launch_mode(args.launch);
+  opt.peer_timeout_s = scene.table("run").real("peer_timeout");
+  opt.capabilities = {"implicit", "checkpoint", "by-id"};
+  try {
+    auto link = fsi::Participant::bootstrap(opt);
+    if (!link.coupled())
+      throw fsi::UserError("the scene has [coupling]: fsi-solid joins a coupled run started by ./fsi run "
+                           "(no coupler found)");
+    SolidModel model(params, link.comm());
+    CoupledSolid solid(model, link, name, fs::path(args.out_dir) / name);
+    if (link.rank() == 0)
+      std::cout << "fsi-solid: coupled, " << model.lattice.size() << " particles, dt = " << model.dt << " s"
+                << std::endl;
+    return solid.serve();
+  } catch (const fsi::PeerFailure& e) {
+    fsi::exit_without_finalize("fsi-solid " + name + ": peer failure: " + e.what(), 4);
+  }
+}
+
+}  // namespace
+
+bool coupled_launch(int argc, char** argv) {
+  try {
+    const fsi::ProgramArgs args = fsi::parse_program_args(argc, argv);
+    return fsi::config::Scene::load(args.scene, args.overrides).has("coupling");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+int coupled_main(int argc, char** argv) { return fsi::run_program(argc, argv, serve); }
+
+}  // namespace fsi::solid

@@ -1,0 +1,71 @@
+#include "fsi/solid/solver.hpp"
+
+#include "fsi/error.hpp"
+
+namespace fsi::solid {
+
+SolidSolver::SolidSolver(SolidParams params, MPI_Comm comm)
+    : model_(std::move(params), comm),
+      verlet_(model_),
+      fx_(std::size_t(model_.n_own), 0.0),
+      fy_(std::size_t(model_.n_own), 0.0),
+      fz_(std::size_t(model_.n_own), 0.0) {}
+
+const SurfaceMarkers& SolidSolver::markers() {
+  update_markers(model_, markers_);
+  return markers_;
+}
+
+void SolidSolver::set_marker_tractions(std::span<const double> tx, std::span<const double> ty,
+                                       std::span<const double> tz) {
+  const std::size_t n = markers_.size();
+  if (tx.size() != n || ty.size() != n || tz.size() != n)
+    throw UserError("solid: got tractions for " + std::to_string(tx.size()) + " markers, this rank has " +
+                    std::to_string(n));
+  std::fill(fx_.begin(), fx_.end(), 0.0);
+  std::fill(fy_.begin(), fy_.end(), 0.0);
+  std::fill(fz_.begin(), fz_.end(), 0.0);
+  const double inv_volume = 1.0 / model_.volume;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = std::size_t(markers_.particle[k]);
+    const double a = markers_.area[k] * inv_volume;
+    fx_[i] = tx[k] * a;
+    fy_[i] = ty[k] * a;
+    fz_[i] = tz[k] * a;
+  }
+  verlet_.set_external_force(fx_, fy_, fz_);
+}
+
+void SolidSolver::save_state(State& s) const {
+  const auto n = std::ptrdiff_t(model_.n_own);
+  s.x.assign(model_.x.begin(), model_.x.begin() + n);
+  s.y.assign(model_.y.begin(), model_.y.begin() + n);
+  s.z.assign(model_.z.begin(), model_.z.begin() + n);
+  s.vx = model_.vx;
+  s.vy = model_.vy;
+  s.vz = model_.vz;
+  s.w = model_.bonds.w;
+  s.time = model_.time;
+  s.step = model_.step;
+  s.broken = model_.broken_bonds;
+  s.fracture_energy = model_.fracture_energy_local;
+}
+
+void SolidSolver::restore_state(const State& s) {
+  std::copy(s.x.begin(), s.x.end(), model_.x.begin());
+  std::copy(s.y.begin(), s.y.end(), model_.y.begin());
+  std::copy(s.z.begin(), s.z.end(), model_.z.begin());
+  model_.vx = s.vx;
+  model_.vy = s.vy;
+  model_.vz = s.vz;
+  model_.bonds.w = s.w;
+  model_.time = s.time;
+  model_.step = s.step;
+  model_.broken_bonds = s.broken;
+  model_.fracture_energy_local = s.fracture_energy;
+  model_.bonds_changed = true;
+  model_.contact.xb.clear();
+  verlet_.compute_forces();  // same state -> the same forces, bit for bit
+}
+
+}  // namespace fsi::solid
