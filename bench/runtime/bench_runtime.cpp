@@ -30,7 +30,9 @@ double cpu_seconds() {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 int run_coupler() {
   fsi::TransportOptions options;
@@ -41,7 +43,8 @@ int run_coupler() {
   transport.register_participants({"echo"}, {});
   fsi::PeerLink& peer = transport.peer("echo");
   const int ranks = peer.info().ranks;
-  const std::string suffix = ranks == 1 ? "" : "_" + std::to_string(ranks) + "ranks";
+  std::string suffix;  // (GCC 12 warns falsely on "_" + std::to_string(...) here)
+  if (ranks != 1) suffix.append("_").append(std::to_string(ranks)).append("ranks");
 
   fsi::InterfaceData incoming({{"x", 3}, {"v", 3}}), outgoing;
   fsi::AdvanceCommand a;
@@ -114,7 +117,8 @@ int run_participant() {
     double worst = 0.0;
     MPI_Reduce(&local, &worst, 1, MPI_DOUBLE, MPI_MAX, 0, p.comm());
     p.receive(in);
-    if (c.advance.max_dt > 0) std::this_thread::sleep_for(std::chrono::duration<double>(c.advance.max_dt));
+    if (c.advance.max_dt > 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(c.advance.max_dt));
     // Rank r returns the points i with i % size == r (the coupler gets all of them back).
     std::size_t mine = 0;
     for (std::size_t i = static_cast<std::size_t>(p.rank()); i < in.size();

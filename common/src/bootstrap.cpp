@@ -21,10 +21,14 @@ LaunchMode parse_launch_mode(const std::string& text) {
 
 std::string to_string(LaunchMode mode) {
   switch (mode) {
-    case LaunchMode::Auto: return "auto";
-    case LaunchMode::Mpmd: return "mpmd";
-    case LaunchMode::Separate: return "separate";
-    case LaunchMode::Standalone: return "standalone";
+    case LaunchMode::Auto:
+      return "auto";
+    case LaunchMode::Mpmd:
+      return "mpmd";
+    case LaunchMode::Separate:
+      return "separate";
+    case LaunchMode::Standalone:
+      return "standalone";
   }
   return "auto";
 }
@@ -66,8 +70,10 @@ void TransportOptions::apply_environment() {
   if (const char* v = get("FSI_ENDPOINT")) endpoint = v;
   if (const char* v = get("FSI_RUN_TOKEN")) run_token = v;
   if (const char* v = get("FSI_LAUNCH")) launch = parse_launch_mode(v);
-  if (const char* v = get("FSI_PEER_TIMEOUT")) peer_timeout_s = parse_seconds("FSI_PEER_TIMEOUT", v);
-  if (const char* v = get("FSI_HEARTBEAT")) heartbeat_interval_s = parse_seconds("FSI_HEARTBEAT", v);
+  if (const char* v = get("FSI_PEER_TIMEOUT"))
+    peer_timeout_s = parse_seconds("FSI_PEER_TIMEOUT", v);
+  if (const char* v = get("FSI_HEARTBEAT"))
+    heartbeat_interval_s = parse_seconds("FSI_HEARTBEAT", v);
   if (const char* v = get("FSI_REGISTRATION_TIMEOUT"))
     registration_timeout_s = parse_seconds("FSI_REGISTRATION_TIMEOUT", v);
 }
@@ -146,8 +152,7 @@ void bcast_string(std::string& s, int root, MPI_Comm comm) {
 }
 }  // namespace
 
-void mpmd_share_endpoint(const WorldLayout& layout, std::string& endpoint,
-                         std::string& run_token) {
+void mpmd_share_endpoint(const WorldLayout& layout, std::string& endpoint, std::string& run_token) {
   FSI_ASSERT(layout.mpmd);
   bcast_string(endpoint, layout.coupler_leader, MPI_COMM_WORLD);
   bcast_string(run_token, layout.coupler_leader, MPI_COMM_WORLD);

@@ -118,7 +118,8 @@ struct ControlChannel::Impl {
     // not say which peer, so it triggers an immediate heartbeat round; sending to a vanished
     // peer fails with EHOSTUNREACH (ZMQ_ROUTER_MANDATORY), which names it.
     const std::string monitor_endpoint = "inproc://monitor";
-    if (zmq_socket_monitor(socket.handle(), monitor_endpoint.c_str(), ZMQ_EVENT_DISCONNECTED) == 0) {
+    if (zmq_socket_monitor(socket.handle(), monitor_endpoint.c_str(), ZMQ_EVENT_DISCONNECTED) ==
+        0) {
       monitor = zmq::socket_t(context, zmq::socket_type::pair);
       monitor.connect(monitor_endpoint);
     }
@@ -135,8 +136,8 @@ struct ControlChannel::Impl {
     } else {
       std::lock_guard lock(mutex);
       auto& state = peers[peer];
-      r.problem = envelope_problem(r.envelope, options.run_token, state.seq_in,
-                                   !r.envelope.has_error());
+      r.problem =
+          envelope_problem(r.envelope, options.run_token, state.seq_in, !r.envelope.has_error());
       if (r.problem.empty()) {
         state.seq_in = r.envelope.seq();
         state.last_seen = Clock::now();
@@ -352,8 +353,7 @@ ControlChannel ControlChannel::bind(const std::string& endpoint, const ChannelOp
   return ControlChannel(std::move(impl));
 }
 
-ControlChannel ControlChannel::connect(const std::string& endpoint,
-                                       const ChannelOptions& options) {
+ControlChannel ControlChannel::connect(const std::string& endpoint, const ChannelOptions& options) {
   require_local_endpoint(endpoint);
   auto impl = std::make_unique<Impl>();
   impl->options = options;
@@ -401,8 +401,8 @@ std::optional<Received> ControlChannel::receive(const PeerId& peer,
           throw PeerFailure(p->second.closed + " while waiting for " + what);
         const double silent = seconds_since(p->second.last_seen);
         if (silent > impl_->options.peer_timeout_s)
-          throw PeerFailure("no message for " + std::to_string(silent) +
-                            " s (peer timeout " + std::to_string(impl_->options.peer_timeout_s) +
+          throw PeerFailure("no message for " + std::to_string(silent) + " s (peer timeout " +
+                            std::to_string(impl_->options.peer_timeout_s) +
                             " s) while waiting for " + what);
         wake_at = std::min(wake_at, Clock::now() + std::chrono::milliseconds(200));
       }

@@ -55,8 +55,8 @@ void recv(InterfaceData& data, MPI_Comm comm, int source, int tag_ids, int tag_v
   MPI_Request requests[2];
   MPI_Irecv(data.ids().data(), mpi_count(data.size()), MPI_INT64_T, source, tag_ids, comm,
             &requests[0]);
-  MPI_Irecv(data.values().data(), mpi_count(data.values().size()), MPI_DOUBLE, source,
-            tag_values, comm, &requests[1]);
+  MPI_Irecv(data.values().data(), mpi_count(data.values().size()), MPI_DOUBLE, source, tag_values,
+            comm, &requests[1]);
   wait_sleeping(requests);
 }
 

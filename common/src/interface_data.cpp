@@ -75,8 +75,8 @@ namespace {
 [[noreturn]] void missing_field(const std::string& name, const std::vector<FieldSpec>& fields) {
   std::string present;
   for (const auto& f : fields) present += (present.empty() ? "" : ", ") + f.name;
-  throw UserError("interface data have no field '" + name + "' (present: " +
-                  (present.empty() ? "none" : present) + ")");
+  throw UserError("interface data have no field '" + name +
+                  "' (present: " + (present.empty() ? "none" : present) + ")");
 }
 }  // namespace
 

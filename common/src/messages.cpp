@@ -105,37 +105,57 @@ CouplingInfo from_proto(const v1::CouplingSummary& in) {
 
 v1::Error::Kind to_proto(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::Protocol: return v1::Error::KIND_PROTOCOL;
-    case ErrorKind::Rejected: return v1::Error::KIND_REJECTED;
-    case ErrorKind::BlowUp: return v1::Error::KIND_BLOW_UP;
-    case ErrorKind::User: return v1::Error::KIND_USER;
-    case ErrorKind::Internal: return v1::Error::KIND_INTERNAL;
+    case ErrorKind::Protocol:
+      return v1::Error::KIND_PROTOCOL;
+    case ErrorKind::Rejected:
+      return v1::Error::KIND_REJECTED;
+    case ErrorKind::BlowUp:
+      return v1::Error::KIND_BLOW_UP;
+    case ErrorKind::User:
+      return v1::Error::KIND_USER;
+    case ErrorKind::Internal:
+      return v1::Error::KIND_INTERNAL;
   }
   return v1::Error::KIND_INTERNAL;
 }
 
 ErrorKind from_proto(v1::Error::Kind kind) {
   switch (kind) {
-    case v1::Error::KIND_PROTOCOL: return ErrorKind::Protocol;
-    case v1::Error::KIND_REJECTED: return ErrorKind::Rejected;
-    case v1::Error::KIND_BLOW_UP: return ErrorKind::BlowUp;
-    case v1::Error::KIND_USER: return ErrorKind::User;
-    default: return ErrorKind::Internal;
+    case v1::Error::KIND_PROTOCOL:
+      return ErrorKind::Protocol;
+    case v1::Error::KIND_REJECTED:
+      return ErrorKind::Rejected;
+    case v1::Error::KIND_BLOW_UP:
+      return ErrorKind::BlowUp;
+    case v1::Error::KIND_USER:
+      return ErrorKind::User;
+    default:
+      return ErrorKind::Internal;
   }
 }
 
 const char* body_name(const v1::Envelope& e) {
   switch (e.body_case()) {
-    case v1::Envelope::kHello: return "Hello";
-    case v1::Envelope::kWelcome: return "Welcome";
-    case v1::Envelope::kAdvance: return "Advance";
-    case v1::Envelope::kCheckpoint: return "Checkpoint";
-    case v1::Envelope::kRestore: return "Restore";
-    case v1::Envelope::kStop: return "Stop";
-    case v1::Envelope::kDone: return "Done";
-    case v1::Envelope::kError: return "Error";
-    case v1::Envelope::kHeartbeat: return "Heartbeat";
-    case v1::Envelope::BODY_NOT_SET: return "(no body)";
+    case v1::Envelope::kHello:
+      return "Hello";
+    case v1::Envelope::kWelcome:
+      return "Welcome";
+    case v1::Envelope::kAdvance:
+      return "Advance";
+    case v1::Envelope::kCheckpoint:
+      return "Checkpoint";
+    case v1::Envelope::kRestore:
+      return "Restore";
+    case v1::Envelope::kStop:
+      return "Stop";
+    case v1::Envelope::kDone:
+      return "Done";
+    case v1::Envelope::kError:
+      return "Error";
+    case v1::Envelope::kHeartbeat:
+      return "Heartbeat";
+    case v1::Envelope::BODY_NOT_SET:
+      return "(no body)";
   }
   return "(unknown body)";
 }

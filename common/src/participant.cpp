@@ -68,8 +68,8 @@ struct Participant::Impl {
       const auto& e = r.envelope;
       if (e.has_error()) return "the coupler reported an error: " + e.error().message();
       if (!(e.has_advance() || e.has_checkpoint() || e.has_restore() || e.has_stop()))
-        return std::string("the coupler sent an unexpected ") + messages::body_name(e) +
-               " while " + who() + " waited for a command";
+        return std::string("the coupler sent an unexpected ") + messages::body_name(e) + " while " +
+               who() + " waited for a command";
       if (e.has_advance()) messages::check_header(e.advance().incoming(), "the coupler");
       message.failed = false;
       e.SerializeToString(&message.bytes);
@@ -148,12 +148,15 @@ Participant Participant::bootstrap(const TransportOptions& options) {
     impl->mode = LaunchMode::Standalone;
     return Participant(std::move(impl));
   } else if (options.launch == LaunchMode::Mpmd) {
-    throw UserError(impl->who() + " was asked for an MPMD launch but MPI_COMM_WORLD holds only "
-                    "this program: mpirun -np 1 fsi-coupler S : -np N " + options.name + " S");
+    throw UserError(impl->who() +
+                    " was asked for an MPMD launch but MPI_COMM_WORLD holds only "
+                    "this program: mpirun -np 1 fsi-coupler S : -np N " +
+                    options.name + " S");
   } else {
     impl->mode = LaunchMode::Separate;
     if (endpoint.empty())
-      throw UserError(impl->who() + ": separate launch needs the coupler's control endpoint "
+      throw UserError(impl->who() +
+                      ": separate launch needs the coupler's control endpoint "
                       "(--fsi-endpoint=URI or FSI_ENDPOINT)");
   }
 
@@ -175,8 +178,8 @@ Participant Participant::bootstrap(const TransportOptions& options) {
     for (const auto& c : options.capabilities) h->add_capabilities(c);
     h->set_appnum(layout.mpmd ? layout.appnum : -1);
     impl->channel->send(kCoupler, std::move(hello));
-    const auto timeout = std::chrono::milliseconds(
-        static_cast<long long>(options.registration_timeout_s * 1000.0));
+    const auto timeout =
+        std::chrono::milliseconds(static_cast<long long>(options.registration_timeout_s * 1000.0));
     auto r = impl->channel->receive("", timeout, "Welcome");
     m.failed = true;
     if (!r) {
@@ -297,7 +300,8 @@ void Participant::done(const DoneReport& report, const InterfaceData& local_part
   for (int r = 0; r < p.size; ++r) {
     if (!p.counts_flags[2 * r + 1]) {
       std::string want;
-      for (const auto& f : expected) want += " " + f.name + "(" + std::to_string(f.components) + ")";
+      for (const auto& f : expected)
+        want += " " + f.name + "(" + std::to_string(f.components) + ")";
       throw UserError(p.who() + " rank " + std::to_string(r) +
                       ": done() got fields that differ from what the coupler asked for:" +
                       (want.empty() ? " none" : want));
@@ -332,8 +336,8 @@ void Participant::done(const DoneReport& report, const InterfaceData& local_part
     for (std::size_t f = 0; f < expected.size(); ++f) {
       const int c = expected[f].components;
       gather(local_part.field(f).data(), data_plane::mpi_count(local_part.field(f).size()),
-             MPI_DOUBLE, p.outgoing_all.values().data() + (p.rank == 0 ? layout.field_offset[f] : 0),
-             c);
+             MPI_DOUBLE,
+             p.outgoing_all.values().data() + (p.rank == 0 ? layout.field_offset[f] : 0), c);
     }
     outgoing = &p.outgoing_all;
   }

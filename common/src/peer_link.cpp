@@ -68,20 +68,22 @@ struct PeerLink::Impl {
     const std::string what = std::string("its reply to ") + messages::body_name(sent);
     Received r = owner->wait_for(id, what);
     pending = Pending::None;
-    if (!r.problem.empty())
-      throw PeerFailure(who() + " sent an invalid message: " + r.problem);
+    if (!r.problem.empty()) throw PeerFailure(who() + " sent an invalid message: " + r.problem);
     const auto& e = r.envelope;
     if (e.has_error()) {
       const std::string text = who() + " failed: " + e.error().message();
       switch (e.error().kind()) {
-        case v1::Error::KIND_BLOW_UP: throw BlowUpError(text);
-        case v1::Error::KIND_USER: throw UserError(text);
-        default: throw PeerFailure(text);
+        case v1::Error::KIND_BLOW_UP:
+          throw BlowUpError(text);
+        case v1::Error::KIND_USER:
+          throw UserError(text);
+        default:
+          throw PeerFailure(text);
       }
     }
     if (!e.has_done())
-      throw PeerFailure(who() + " sent " + messages::body_name(e) + " while the coupler waited for " +
-                        what);
+      throw PeerFailure(who() + " sent " + messages::body_name(e) +
+                        " while the coupler waited for " + what);
     return e.done();
   }
 };
@@ -100,10 +102,10 @@ Received CouplerTransport::Impl::wait_for(const PeerId& peer, const std::string&
       if (by_peer.count(r->peer)) {
         stash[r->peer].push_back(std::move(*r));
       } else {
-        reject(r->peer, r->problem.empty() ? std::string("unexpected ") +
-                                                 messages::body_name(r->envelope) +
-                                                 " after registration"
-                                           : r->problem,
+        reject(r->peer,
+               r->problem.empty() ? std::string("unexpected ") + messages::body_name(r->envelope) +
+                                        " after registration"
+                                  : r->problem,
                v1::Error::KIND_PROTOCOL);
       }
     }
@@ -242,8 +244,9 @@ CouplerTransport CouplerTransport::bootstrap(const TransportOptions& options) {
   if (impl->layout.mpmd && options.launch == LaunchMode::Separate)
     throw UserError("the coupler was asked for a separate launch but started in an MPMD mpirun");
   if (!impl->layout.mpmd && options.launch == LaunchMode::Mpmd)
-    throw UserError("the coupler was asked for an MPMD launch but MPI_COMM_WORLD holds only the "
-                    "coupler: mpirun -np 1 fsi-coupler S : -np F fsi-fluid S : ...");
+    throw UserError(
+        "the coupler was asked for an MPMD launch but MPI_COMM_WORLD holds only the "
+        "coupler: mpirun -np 1 fsi-coupler S : -np F fsi-fluid S : ...");
   impl->mode = impl->layout.mpmd ? LaunchMode::Mpmd : LaunchMode::Separate;
   ChannelOptions copt;
   copt.heartbeat_interval_s = options.heartbeat_interval_s;
@@ -275,11 +278,13 @@ void CouplerTransport::register_participants(const std::vector<std::string>& nam
                     " participants but the MPMD launch holds " +
                     std::to_string(c.mpmd_inters.size()) + " participant programs");
   using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<long long>(
-                                           c.options.registration_timeout_s * 1000.0));
+  const auto deadline =
+      Clock::now() +
+      std::chrono::milliseconds(static_cast<long long>(c.options.registration_timeout_s * 1000.0));
   std::set<int> used_apps;
   while (!waiting.empty()) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     std::optional<Received> r;
     if (left.count() > 0) r = c.channel->receive("", left, "Hello");
     if (!r) {
@@ -305,15 +310,17 @@ void CouplerTransport::register_participants(const std::vector<std::string>& nam
     }
     const auto& h = r->envelope.hello();
     if (h.protocol_version() != kProtocolVersion) {
-      c.reject(r->peer, "Hello of protocol version " + std::to_string(h.protocol_version()) +
-                            ", this coupler speaks " + std::to_string(kProtocolVersion),
+      c.reject(r->peer,
+               "Hello of protocol version " + std::to_string(h.protocol_version()) +
+                   ", this coupler speaks " + std::to_string(kProtocolVersion),
                v1::Error::KIND_PROTOCOL);
       continue;
     }
     if (!waiting.count(h.name())) {
       const bool known = std::find(names.begin(), names.end(), h.name()) != names.end();
-      c.reject(r->peer, "participant name '" + h.name() + "' is " +
-                            (known ? "already registered" : "not in the scene"),
+      c.reject(r->peer,
+               "participant name '" + h.name() + "' is " +
+                   (known ? "already registered" : "not in the scene"),
                v1::Error::KIND_REJECTED);
       continue;
     }
@@ -321,17 +328,20 @@ void CouplerTransport::register_participants(const std::vector<std::string>& nam
     if (c.mode == LaunchMode::Mpmd) {
       const auto it = c.mpmd_inters.find(h.appnum());
       if (it == c.mpmd_inters.end() || used_apps.count(h.appnum())) {
-        c.reject(r->peer, "Hello from '" + h.name() + "' names MPI appnum " +
-                              std::to_string(h.appnum()) + ", not a free participant program of "
-                              "this MPMD launch",
+        c.reject(r->peer,
+                 "Hello from '" + h.name() + "' names MPI appnum " + std::to_string(h.appnum()) +
+                     ", not a free participant program of "
+                     "this MPMD launch",
                  v1::Error::KIND_REJECTED);
         continue;
       }
       used_apps.insert(h.appnum());
       inter = it->second;
     } else if (h.appnum() != -1) {
-      c.reject(r->peer, "Hello from '" + h.name() + "' says MPMD but this coupler was started "
-                            "separately",
+      c.reject(r->peer,
+               "Hello from '" + h.name() +
+                   "' says MPMD but this coupler was started "
+                   "separately",
                v1::Error::KIND_REJECTED);
       continue;
     }
@@ -348,7 +358,7 @@ void CouplerTransport::register_participants(const std::vector<std::string>& nam
     w->set_run_token(c.options.run_token);
     messages::to_proto(coupling, *w->mutable_coupling());
     w->mutable_data_plane()->set_mode(c.mode == LaunchMode::Mpmd ? v1::DataPlane::MODE_MPMD
-                                                                  : v1::DataPlane::MODE_PORT);
+                                                                 : v1::DataPlane::MODE_PORT);
     if (c.port) w->mutable_data_plane()->set_port_name(c.port->name());
     w->set_heartbeat_interval_s(c.options.heartbeat_interval_s);
     w->set_peer_timeout_s(c.options.peer_timeout_s);
@@ -364,8 +374,8 @@ void CouplerTransport::register_participants(const std::vector<std::string>& nam
     c.links.push_back(std::make_unique<PeerLink>(std::move(impl)));
     c.by_peer[r->peer] = c.links.back().get();
     waiting.erase(h.name());
-    c.log("registered participant '" + h.name() + "' (" + std::to_string(h.ranks()) +
-          " ranks, " + to_string(c.mode) + ")");
+    c.log("registered participant '" + h.name() + "' (" + std::to_string(h.ranks()) + " ranks, " +
+          to_string(c.mode) + ")");
   }
 }
 

@@ -39,13 +39,13 @@ class MpiSession {
 // FSI_REGISTRATION_TIMEOUT) and the arguments --fsi-endpoint=URI --fsi-token=T
 // --fsi-launch=MODE --fsi-peer-timeout=S --fsi-name=NAME (removed from argv).
 struct TransportOptions {
-  std::string name;      // participant name in the scene ("fluid"); "coupler" for the coupler
-  std::string role;      // free text for Hello
+  std::string name;  // participant name in the scene ("fluid"); "coupler" for the coupler
+  std::string role;  // free text for Hello
   LaunchMode launch = LaunchMode::Auto;
   std::string endpoint;  // control endpoint; participants in MPMD may leave it empty
   std::string run_token;
   double heartbeat_interval_s = 1.0;
-  double peer_timeout_s = 6.0;  // silence after which a peer counts as dead
+  double peer_timeout_s = 6.0;           // silence after which a peer counts as dead
   double registration_timeout_s = 60.0;  // coupler: all Hellos; participant: the Welcome
   std::vector<std::string> capabilities;
 
@@ -55,10 +55,10 @@ struct TransportOptions {
 
 // The program's place in MPI_COMM_WORLD. Collective over MPI_COMM_WORLD.
 struct WorldLayout {
-  bool mpmd = false;         // more than one app context in MPI_COMM_WORLD
-  int appnum = 0;            // own MPI_APPNUM
-  MPI_Comm local = MPI_COMM_NULL;  // own program's ranks (MPI_COMM_WORLD dup if not MPMD)
-  int coupler_leader = -1;   // world rank of the coupler's rank 0 (MPMD)
+  bool mpmd = false;                       // more than one app context in MPI_COMM_WORLD
+  int appnum = 0;                          // own MPI_APPNUM
+  MPI_Comm local = MPI_COMM_NULL;          // own program's ranks (MPI_COMM_WORLD dup if not MPMD)
+  int coupler_leader = -1;                 // world rank of the coupler's rank 0 (MPMD)
   std::map<int, int> participant_leaders;  // appnum -> world rank of its rank 0 (MPMD)
 };
 // `is_coupler` says which program this is. Throws UserError for an MPMD launch without exactly
@@ -67,8 +67,7 @@ WorldLayout discover_world(bool is_coupler);
 
 // MPMD: the coupler leader's endpoint and token, broadcast over MPI_COMM_WORLD (collective;
 // the coupler passes its values, participants receive them).
-void mpmd_share_endpoint(const WorldLayout& layout, std::string& endpoint,
-                         std::string& run_token);
+void mpmd_share_endpoint(const WorldLayout& layout, std::string& endpoint, std::string& run_token);
 
 // MPMD: intercommunicators (collective with the peer groups). Coupler: one per participant
 // appnum, created in increasing appnum order; participant: the one to the coupler.

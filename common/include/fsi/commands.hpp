@@ -16,9 +16,9 @@ inline constexpr std::uint32_t kProtocolVersion = 1;
 
 struct AdvanceCommand {
   std::uint64_t window = 0;
-  double t0 = 0.0;         // s
-  double t1 = 0.0;         // s
-  double max_dt = 0.0;     // s, largest substep allowed; 0 = participant's own choice
+  double t0 = 0.0;      // s
+  double t1 = 0.0;      // s
+  double max_dt = 0.0;  // s, largest substep allowed; 0 = participant's own choice
   std::uint32_t iteration = 0;
   bool implicit = false;
   std::vector<FieldSpec> send_fields;  // what the participant must send back with done()
@@ -32,10 +32,10 @@ enum class CommandKind { Advance, Checkpoint, Restore, Stop };
 
 struct Command {
   CommandKind kind = CommandKind::Stop;
-  AdvanceCommand advance;        // kind == Advance
+  AdvanceCommand advance;               // kind == Advance
   std::uint64_t checkpoint_window = 0;  // kind == Checkpoint
-  std::string directory;         // kind == Checkpoint or Restore
-  std::string reason;            // kind == Stop
+  std::string directory;                // kind == Checkpoint or Restore
+  std::string reason;                   // kind == Stop
 };
 
 // What a participant reports when a command is complete.
@@ -44,7 +44,7 @@ struct DoneReport {
   std::uint32_t iteration = 0;
   double compute_seconds = 0.0;  // s
   std::uint64_t substeps = 0;
-  double suggested_dt = 0.0;     // s, largest next window it can take; 0 = no limit
+  double suggested_dt = 0.0;  // s, largest next window it can take; 0 = no limit
   std::map<std::string, double> metrics;
 };
 

@@ -23,8 +23,8 @@ inline constexpr int kPeerLostExitCode = 75;
 
 struct ChannelOptions {
   double heartbeat_interval_s = 1.0;
-  double peer_timeout_s = 6.0;  // < 10 s so a dead peer is noticed and reported within 10 s
-  std::string run_token;        // put into every Envelope sent; required in every one received
+  double peer_timeout_s = 6.0;    // < 10 s so a dead peer is noticed and reported within 10 s
+  std::string run_token;          // put into every Envelope sent; required in every one received
   std::string self_name = "fsi";  // prefix of log lines on stderr ("coupler", "fluid")
 };
 
@@ -79,8 +79,7 @@ class ControlChannel {
   std::optional<Received> receive(const PeerId& peer, std::chrono::milliseconds timeout,
                                   const std::string& what = "a message");
   // Like receive() for a watched peer, but waits until a message arrives or the peer is dead.
-  Received receive_from(const PeerId& peer, const std::string& peer_name,
-                        const std::string& what);
+  Received receive_from(const PeerId& peer, const std::string& peer_name, const std::string& what);
 
   // Watched peers get heartbeats and are checked for silence (the participant watches
   // kCoupler from the start; the coupler watches a participant once it has welcomed it).

@@ -42,9 +42,9 @@ class Participant {
   Participant& operator=(Participant&&) noexcept;
   ~Participant();  // after a Stop: disconnects the data plane cleanly
 
-  bool coupled() const;          // false in a standalone launch
+  bool coupled() const;  // false in a standalone launch
   LaunchMode launch_mode() const;
-  MPI_Comm comm() const;         // the program's own ranks
+  MPI_Comm comm() const;  // the program's own ranks
   int rank() const;
   int size() const;
   const CouplingInfo& coupling() const;  // from Welcome (empty when standalone)

@@ -61,54 +61,54 @@ int run(int argc, char** argv) {
   long failures = 0;
   const auto t_start = std::chrono::steady_clock::now();
   try {
-  for (long w = 0; w < windows; ++w) {
-    if (w == die_at) std::raise(SIGKILL);
-    const std::size_t n = static_cast<std::size_t>(points + (vary ? w % 3 : 0));
-    incoming.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      incoming.ids()[i] = static_cast<std::int64_t>(i);
-      for (int d = 0; d < 3; ++d)
-        incoming.field(0)[3 * i + d] = x_value(static_cast<std::int64_t>(i), w, d);
-    }
-    incoming.time = 0.1 * w;
-    const int iterations = implicit ? 2 : 1;
-    for (int it = 0; it < iterations; ++it) {
-      fsi::AdvanceCommand a;
-      a.window = static_cast<std::uint64_t>(w);
-      a.t0 = 0.1 * w;
-      a.t1 = 0.1 * (w + 1);
-      a.iteration = static_cast<std::uint32_t>(it);
-      a.implicit = implicit;
-      a.send_fields = send_fields;
-      for (auto* peer : transport.peers()) peer->start_advance(a, incoming);
-      for (auto* peer : transport.peers()) {
-        const fsi::DoneReport done = peer->finish_advance(outgoing);
-        std::vector<int> seen(n, 0);
-        const auto echo = outgoing.field("echo");
-        const auto rank = outgoing.field("rank");
-        for (std::size_t k = 0; k < outgoing.size(); ++k) {
-          const auto id = outgoing.ids()[k];
-          if (id < 0 || static_cast<std::size_t>(id) >= n) {
-            ++failures;
-            continue;
+    for (long w = 0; w < windows; ++w) {
+      if (w == die_at) std::raise(SIGKILL);
+      const std::size_t n = static_cast<std::size_t>(points + (vary ? w % 3 : 0));
+      incoming.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        incoming.ids()[i] = static_cast<std::int64_t>(i);
+        for (int d = 0; d < 3; ++d)
+          incoming.field(0)[3 * i + d] = x_value(static_cast<std::int64_t>(i), w, d);
+      }
+      incoming.time = 0.1 * w;
+      const int iterations = implicit ? 2 : 1;
+      for (int it = 0; it < iterations; ++it) {
+        fsi::AdvanceCommand a;
+        a.window = static_cast<std::uint64_t>(w);
+        a.t0 = 0.1 * w;
+        a.t1 = 0.1 * (w + 1);
+        a.iteration = static_cast<std::uint32_t>(it);
+        a.implicit = implicit;
+        a.send_fields = send_fields;
+        for (auto* peer : transport.peers()) peer->start_advance(a, incoming);
+        for (auto* peer : transport.peers()) {
+          const fsi::DoneReport done = peer->finish_advance(outgoing);
+          std::vector<int> seen(n, 0);
+          const auto echo = outgoing.field("echo");
+          const auto rank = outgoing.field("rank");
+          for (std::size_t k = 0; k < outgoing.size(); ++k) {
+            const auto id = outgoing.ids()[k];
+            if (id < 0 || static_cast<std::size_t>(id) >= n) {
+              ++failures;
+              continue;
+            }
+            seen[static_cast<std::size_t>(id)] += 1;
+            for (int d = 0; d < 3; ++d)
+              if (echo[3 * k + d] != 2.0 * x_value(id, w, d) + a.t1) ++failures;
+            if (rank[k] < 0 || rank[k] >= peer->info().ranks) ++failures;
           }
-          seen[static_cast<std::size_t>(id)] += 1;
-          for (int d = 0; d < 3; ++d)
-            if (echo[3 * k + d] != 2.0 * x_value(id, w, d) + a.t1) ++failures;
-          if (rank[k] < 0 || rank[k] >= peer->info().ranks) ++failures;
-        }
-        for (int s : seen)
-          if (s != 1) ++failures;
-        if (done.substeps != 1 || done.suggested_dt != 0.5) ++failures;
-        if (implicit) {
-          const double saves = done.metrics.at("saves");
-          const double restores = done.metrics.at("restores");
-          if (saves != static_cast<double>(w + 1) || restores != static_cast<double>(w + it))
-            ++failures;
+          for (int s : seen)
+            if (s != 1) ++failures;
+          if (done.substeps != 1 || done.suggested_dt != 0.5) ++failures;
+          if (implicit) {
+            const double saves = done.metrics.at("saves");
+            const double restores = done.metrics.at("restores");
+            if (saves != static_cast<double>(w + 1) || restores != static_cast<double>(w + it))
+              ++failures;
+          }
         }
       }
     }
-  }
   } catch (const std::exception& e) {
     transport.abort_all(std::string("the coupler stops: ") + e.what());
     throw;
@@ -116,7 +116,8 @@ int run(int argc, char** argv) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   if (!ckpt.empty()) {
-    for (auto* peer : transport.peers()) peer->start_checkpoint(static_cast<std::uint64_t>(windows), ckpt);
+    for (auto* peer : transport.peers())
+      peer->start_checkpoint(static_cast<std::uint64_t>(windows), ckpt);
     for (auto* peer : transport.peers()) peer->finish();
     for (auto* peer : transport.peers()) peer->start_restore(ckpt);
     for (auto* peer : transport.peers()) peer->finish();

@@ -83,7 +83,8 @@ TEST(ControlChannel, SilentPeerIsDeclaredDeadAfterTheTimeout) {
   } catch (const fsi::PeerFailure& f) {
     EXPECT_NE(std::string(f.what()).find("no message for"), std::string::npos) << f.what();
   }
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GT(waited, 0.55);
   EXPECT_LT(waited, 2.0);
 }
@@ -103,7 +104,8 @@ TEST(ControlChannel, VanishedParticipantIsNoticedBeforeTheTimeout) {
   }  // the participant's socket closes, as when its process ends
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_THROW(coupler.receive_from(peer, "participant 'fluid'", "Done"), fsi::PeerFailure);
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(waited, 5.0);  // far below the 30 s peer timeout
   EXPECT_NE(coupler.gone(peer), "");
 }
@@ -124,7 +126,8 @@ TEST(ControlChannel, ParticipantNoticesAClosedConnectionAtOnce) {
   } catch (const fsi::PeerFailure& e) {
     EXPECT_NE(std::string(e.what()).find("the coupler"), std::string::npos) << e.what();
   }
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(waited, 5.0);  // far below the 30 s peer timeout
 }
 
