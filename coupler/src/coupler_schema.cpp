@@ -20,6 +20,12 @@ const fsi::config::Schema& coupler_schema() {
             "default: the one with role fluid."},
            {"substeps_first", Type::Int, "1", "", "Substeps of the first participant per window.", 1.0},
            {"substeps_second", Type::Int, "1", "", "Substeps of the second participant per window.", 1.0},
+           {"accelerated_fields", Type::StringList, "[]", "",
+            "Implicit schemes iterate on these fields only (others, e.g. normals and areas, pass "
+            "through); [] = all fields."},
+           {"extrapolation", Type::Int, "0", "",
+            "Initial guess of an implicit window: 0 = last value, 1 = linear extrapolation from the "
+            "last two windows.", 0.0, 1.0},
            {"continue_unconverged", Type::Bool, "false", "",
             "Accept a window that misses max_iterations (flagged in history.csv) instead of failing."},
            {"blowup_limit", Type::Real, "1e12", "", "|interface value| above this is a blow-up.", 0.0, {}, {},

@@ -25,6 +25,8 @@ std::vector<Phase> make_phases(const fsi::config::Scene& scene) {
   p.name = "main";
   p.scheme_name = c.string("scheme");
   p.scheme.continue_unconverged = c.boolean("continue_unconverged");
+  p.scheme.accelerated_fields = c.strings("accelerated_fields");
+  p.scheme.extrapolation = int(c.integer("extrapolation"));
   p.scheme.blowup_limit = c.real("blowup_limit");
   p.scheme.blowup_growth = c.real("blowup_growth");
   p.scheme.acceleration.method = acc.string("method");
