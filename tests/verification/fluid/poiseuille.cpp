@@ -3,6 +3,7 @@
 //   u_j = G/(2μ) y_j (h − y_j) + GΔ²/(8μ),  bulk U_b = G h²/(12μ) (1 + 2/n²).
 // Checked to 1e-10 relative at constant flow rate (and its dp/dx) and at constant pressure
 // gradient; dp/dx is also compared with the continuous −12μU_b/h² (differs by 2/n²).
+// Plus plane Couette flow under a moving wall (exact linear profile).
 #include <cmath>
 
 #include "fsi/timer.hpp"
@@ -42,6 +43,16 @@ int poiseuille(const Context& ctx) {
       m.add({"pressure_gradient_bulk_velocity", ub, G * h * h / (12.0 * mu) * (1.0 + 2.0 / (double(n) * n)),
              1e-10, Check::Kind::RelDiff});
     }
+  }
+  {
+    // Plane Couette: the y_hi wall moves at U = 1 m/s along x, no forcing. The linear profile
+    // u = U y/h satisfies the discrete equations and the moving-wall ghost rule exactly.
+    auto cfg = load_config(ctx, "fluid_poiseuille.toml",
+                           {"fluid.forcing=\"none\"", "fluid.bc.y_hi_velocity=[1.0, 0.0, 0.0]"});
+    auto d = run_scene(ctx, cfg);
+    const double h = d->grid().length[1];
+    const double err = max_error(*d, 0, [&](double, double y, double) { return y / h; });
+    m.add({"steady_couette_moving_wall_max_error_over_U", err, 0.0, 1e-10, Check::Kind::AbsDiff});
   }
   return finish(ctx, m, wall_seconds() - t0);
 }
