@@ -78,7 +78,7 @@ BondPass compute_bond_forces(SolidModel& m) {
   const BondPass pass = m.params.breaking ? bond_loop<true>(m) : bond_loop<false>(m);
   m.broken_bonds += pass.newly_broken;
   m.fracture_energy_local += pass.fracture_energy;
-  if (pass.newly_broken > 0) m.bonds_changed = true;
+  if (pass.newly_broken > 0) ++m.bond_epoch;
   return pass;
 }
 

@@ -99,7 +99,7 @@ void read_checkpoint(SolidModel& m, const std::filesystem::path& path) {
   m.step = h.step;
   m.broken_bonds = m.rank == 0 ? h.broken : 0;
   m.fracture_energy_local = m.rank == 0 ? h.fracture_energy : 0.0;
-  m.bonds_changed = true;
+  ++m.bond_epoch;
   m.contact.xb.clear();  // rebuilt at the next force evaluation
 }
 

@@ -7,7 +7,11 @@
 namespace fsi::solid {
 
 bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
-  const bool rebuild = m.bonds_changed || (mk.particle.empty() && mk.id.empty());
+  if (m.bonds_changed) {  // weights edited outside the bond kernel
+    ++m.bond_epoch;
+    m.bonds_changed = false;
+  }
+  const bool rebuild = mk.epoch != m.bond_epoch;
   if (rebuild) {
     for (auto* v : {&mk.x, &mk.y, &mk.z, &mk.vx, &mk.vy, &mk.vz, &mk.nx, &mk.ny, &mk.nz, &mk.area}) v->clear();
     mk.particle.clear();
@@ -35,7 +39,7 @@ bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
     }
     const std::size_t n = mk.particle.size();
     for (auto* v : {&mk.x, &mk.y, &mk.z, &mk.vx, &mk.vy, &mk.vz}) v->resize(n);
-    m.bonds_changed = false;
+    mk.epoch = m.bond_epoch;
   }
   for (std::size_t k = 0; k < mk.particle.size(); ++k) {
     const auto i = std::size_t(mk.particle[k]);

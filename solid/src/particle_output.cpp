@@ -8,7 +8,7 @@
 
 namespace fsi::solid {
 
-ParticleOutput::ParticleOutput(const SolidModel& m, std::filesystem::path dir) : m_(m), dir_(std::move(dir)) {
+ParticleOutput::ParticleOutput(SolidModel& m, std::filesystem::path dir) : m_(m), dir_(std::move(dir)) {
   if (m_.rank == 0) series_ = std::make_unique<XdmfSeries>(dir_ / "particles.xmf", false);
 }
 
@@ -38,6 +38,12 @@ void ParticleOutput::write() {
   w.write_points("particles/damage", block, own(m_.damage));
   w.write_points("particles/max_principal_stress", block, own(smax_));
   w.write_points("particles/id", block, std::span<const std::int64_t>(ids));
+  update_markers(m_, markers_);
+  const PointBlock mblock = make_point_block(m_.comm, markers_.size());
+  w.write_points_vec3("markers/position", mblock, markers_.x, markers_.y, markers_.z);
+  w.write_points_vec3("markers/normal", mblock, markers_.nx, markers_.ny, markers_.nz);
+  w.write_points("markers/area", mblock, std::span<const double>(markers_.area));
+  w.write_points("markers/id", mblock, std::span<const std::int64_t>(markers_.id));
   w.close();
   if (m_.rank == 0) {
     XdmfPointSet ps;
@@ -49,7 +55,13 @@ void ParticleOutput::write() {
                      XdmfAttribute::scalar("damage", "particles/damage"),
                      XdmfAttribute::scalar("max_principal_stress", "particles/max_principal_stress"),
                      XdmfAttribute::int_scalar("id", "particles/id")};
-    series_->add({m_.time, dir_ / name, {ps}});
+    XdmfPointSet ms;
+    ms.name = "markers";
+    ms.count = mblock.global;
+    ms.positions_dataset = "markers/position";
+    ms.attributes = {XdmfAttribute::vector("normal", "markers/normal"), XdmfAttribute::scalar("area", "markers/area"),
+                     XdmfAttribute::int_scalar("id", "markers/id")};
+    series_->add({m_.time, dir_ / name, {ps, ms}});
   }
 }
 

@@ -63,7 +63,7 @@ void SolidSolver::restore_state(const State& s) {
   model_.step = s.step;
   model_.broken_bonds = s.broken;
   model_.fracture_energy_local = s.fracture_energy;
-  model_.bonds_changed = true;
+  ++model_.bond_epoch;
   model_.contact.xb.clear();
   verlet_.compute_forces();  // same state -> the same forces, bit for bit
 }

@@ -7,7 +7,7 @@
 //            the exact force −p A n on a corner or edge particle (Σ of its exposed faces).
 // Particles whose exposed faces cancel (a one-particle-thin sheet) carry no net vector area
 // and are left out. Clamped and nomarker particles are never markers. The marker set is
-// recomputed when bonds broke since the last call (SolidModel::bonds_changed); positions and
+// recomputed when bonds broke since this set was built (SolidModel::bond_epoch); positions and
 // velocities are refreshed on every call. Marker ids are the particles' global ids.
 #include <cstdint>
 #include <vector>
@@ -23,6 +23,7 @@ struct SurfaceMarkers {
   std::vector<double> vx, vy, vz;      // m/s
   std::vector<double> nx, ny, nz;      // outward unit normal
   std::vector<double> area;            // m^2
+  std::uint64_t epoch = 0;             // SolidModel::bond_epoch this set was built at
   std::size_t size() const { return particle.size(); }
 };
 

@@ -105,7 +105,8 @@ class SolidModel {
   std::int64_t step = 0;
   std::int64_t broken_bonds = 0;     // directed bonds broken on this rank
   double fracture_energy_local = 0.0;  // J, energy at s0 of the bonds broken here
-  bool bonds_changed = true;          // markers need recomputing
+  std::uint64_t bond_epoch = 1;       // incremented whenever bonds break or are restored
+  bool bonds_changed = false;         // set by code that edits bond weights; folded into bond_epoch
 
   // Ghost positions from their owners.
   void exchange_positions();
