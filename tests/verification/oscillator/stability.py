@@ -30,6 +30,20 @@ for method in ("constant", "aitken", "iqn-ils"):
     rep.value(f"{method}_iterations_mean", iters[method])
     rep.value(f"{method}_iterations_max", value(m, "coupler.iterations_max"))
     rep.value(f"{method}_wall_s", secs)
+# a window that does not converge fails loudly, unless the scene accepts it explicitly
+rc, text, m, out, _ = r.run(scene, "unconverged", ["coupling.acceleration.method=aitken",
+                                                   "coupling.convergence.max_iterations=2"])
+rep.check("unconverged_exit_code_nonzero", rc, 1, 0, "at_least")
+rep.check("unconverged_reports_window", 1.0 if "did not converge" in text else 0.0, 1.0, 0, "equal")
+# (on the base oscillator: a stiff system with truncated iterations is not stable)
+rc, text, m, out, _ = r.run(r.scene("configs/verification/oscillator.toml"), "unconverged_accepted",
+                            ["coupling.acceleration.method=aitken",
+                                                            "coupling.convergence.max_iterations=2",
+                                                            "coupling.continue_unconverged=true",
+                                                            "verification.0.reference=1e9",
+                                                            "verification.1.reference=1e9"])
+rep.check("unconverged_accepted_exit_code", rc, 0, 0, "equal")
+rep.check("unconverged_accepted_windows_flagged", value(m, "coupler.unconverged_windows"), 1, 0, "at_least")
 rep.check("iqn_fewer_iterations_than_aitken", iters["iqn-ils"], iters["aitken"], 0, "at_most")
 rep.check("aitken_fewer_iterations_than_constant", iters["aitken"], iters["constant"], 0, "at_most")
 rep.finish()
