@@ -2,10 +2,11 @@
 # Solid benchmark (issue 4): 41^3 block, m = 3, fracture on; contact off/on; 1 and 2 ranks.
 # Prints `name: value unit` lines: solid_bonds_per_s, solid_bonds_per_s_contact,
 # solid_speedup_2ranks, solid_bytes_per_bond (plus the 2-rank rates).
-# Usage: bench/solid/run.sh [BUILD_DIR]   (default build/release)
+# Usage: bench/solid/run.sh [BUILD_DIR]   (default build/release; `./fsi bench solid` sets FSI_BIN)
+# Rates are timed by CPU time (see bench_solid.cpp): the machine may be shared.
 set -e
 BUILD=${1:-build/release}
-BIN=$BUILD/bin/bench_solid
+BIN=${FSI_BIN:-$BUILD/bin}/bench_solid
 export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 STEPS=${STEPS:-40}
