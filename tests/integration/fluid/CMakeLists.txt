@@ -15,7 +15,8 @@ if(TARGET fsi-fluid)
     COMMAND $<TARGET_FILE:fsi-fluid> ${fluid_cfg_dir}/fluid_tgv.toml --check)
   add_test(NAME fluid_cli_check_unknown_key
     COMMAND $<TARGET_FILE:fsi-fluid> ${fluid_cfg_dir}/fluid_tgv.toml --check --set fluid.nuu=1)
-  set_tests_properties(fluid_cli_check_unknown_key PROPERTIES WILL_FAIL TRUE)
+  set_tests_properties(fluid_cli_check_unknown_key PROPERTIES
+    PASS_REGULAR_EXPRESSION "unknown key 'fluid.nuu' \\(did you mean 'nu'\\?\\)")
   add_test(NAME fluid_cli_blowup_exit
     COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:fsi-fluid> -DSCENE=${fluid_cfg_dir}/fluid_tgv.toml
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blowup -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_blowup.cmake)
