@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "fluid/coupled_run.hpp"
 #include "fluid/driver.hpp"
 #include "fluid/run_config.hpp"
 #include "fsi/config.hpp"
@@ -18,6 +19,7 @@ const std::vector<std::string> kOtherSections = {"coupling", "schedule", "solid"
                                                  "bench", "coupler", "transport"};
 
 int fluid_main(const fsi::ProgramArgs& args) {
+  if (fsi::fluid::coupled_scene(args)) return fsi::fluid::coupled_main(args);  // scene with [coupling]
   auto scene = fsi::config::Scene::load(args.scene, args.overrides);
   scene.validate(fsi::fluid::fluid_program_schema(), kOtherSections);
   const fsi::fluid::RunConfig config = fsi::fluid::read_run_config(scene);

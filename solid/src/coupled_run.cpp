@@ -17,12 +17,12 @@
 #include "fsi/participant.hpp"
 #include "fsi/program_args.hpp"
 #include "fsi/solid/checkpoint.hpp"
-#include "fsi/solid/coupled_state.hpp"
 #include "fsi/solid/integrator.hpp"
 #include "fsi/solid/markers.hpp"
 #include "fsi/solid/model.hpp"
 #include "fsi/solid/particle_output.hpp"
 #include "fsi/solid/schema.hpp"
+#include "fsi/solid/solver.hpp"
 #include "fsi/timer.hpp"
 
 namespace fsi::solid {
@@ -32,14 +32,10 @@ namespace fs = std::filesystem;
 
 class CoupledSolid {
  public:
-  CoupledSolid(SolidModel& model, fsi::Participant& link, std::string name, fs::path out)
-      : m_(model), verlet_(model), link_(link), name_(std::move(name)), out_(std::move(out)),
-        dt_own_(model.dt) {
-    const std::size_t n = std::size_t(model.n_own);
-    efx_.assign(n, 0.0);
-    efy_.assign(n, 0.0);
-    efz_.assign(n, 0.0);
-    update_markers(m_, markers_);
+  CoupledSolid(SolidSolver& solver, fsi::Participant& link, std::string name, fs::path out)
+      : solver_(solver), m_(solver.model()), link_(link), name_(std::move(name)), out_(std::move(out)),
+        dt_own_(m_.dt) {
+    solver_.markers();
   }
 
   int serve() {
@@ -67,9 +63,8 @@ class CoupledSolid {
           break;
         case fsi::CommandKind::Restore:
           read_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
-          m_.bonds_changed = true;
-          verlet_.compute_forces();
-          update_markers(m_, markers_);
+          solver_.integrator().compute_forces();
+          solver_.markers();
           link_.done(report);
           break;
         case fsi::CommandKind::Stop:
@@ -82,12 +77,8 @@ class CoupledSolid {
 
  private:
   void advance(const fsi::AdvanceCommand& a, fsi::DoneReport& report) {
-    if (a.must_save()) snapshot_.save(m_);
-    if (a.must_restore()) {
-      snapshot_.restore(m_);
-      verlet_.compute_forces();
-      update_markers(m_, markers_);
-    }
+    if (a.must_save()) solver_.save_state(saved_);
+    if (a.must_restore()) solver_.restore_state(saved_);
     link_.receive(loads_);
     if (std::abs(m_.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)))
       throw fsi::UserError("the solid is at t = " + std::to_string(m_.time) + " s but window " +
@@ -95,12 +86,13 @@ class CoupledSolid {
     m_.time = a.t0;
     apply_loads();
     m_.dt = a.max_dt > 0.0 ? std::min(dt_own_, a.max_dt) : dt_own_;
-    const long steps = verlet_.advance(a.t1);
+    const long steps = solver_.advance(a.t1);
     m_.dt = dt_own_;
     substeps_total_ += steps;
     // A rebuilt marker set (bonds broke) no longer matches the tractions stored per marker.
-    if (update_markers(m_, markers_)) std::fill(traction_.begin(), traction_.end(), 0.0);
-    traction_.resize(3 * markers_.size());
+    const std::uint64_t epoch = solver_.markers().epoch;
+    if (epoch != loads_epoch_) std::fill(traction_.begin(), traction_.end(), 0.0);
+    traction_.resize(3 * solver_.markers().size());
     fill_markers(a);
     report.window = a.window;
     report.iteration = a.iteration;
@@ -108,12 +100,15 @@ class CoupledSolid {
     report.suggested_dt = 0.0;  // the solid sub-cycles inside any window
   }
 
-  // F_h = t A_h / V_h on every owned marker with a traction in the incoming set (by id).
+  // Tractions by id onto this rank's markers (none for a marker the fluid did not see); the
+  // solver turns them into F_h = t A_h / V_h on the marker particles.
   void apply_loads() {
-    std::fill(efx_.begin(), efx_.end(), 0.0);
-    std::fill(efy_.begin(), efy_.end(), 0.0);
-    std::fill(efz_.begin(), efz_.end(), 0.0);
-    const std::size_t nm = markers_.size();
+    const SurfaceMarkers& mk = solver_.markers();
+    loads_epoch_ = mk.epoch;
+    const std::size_t nm = mk.size();
+    tx_.assign(nm, 0.0);  // capacity kept across windows
+    ty_.assign(nm, 0.0);
+    tz_.assign(nm, 0.0);
     traction_.resize(3 * nm);  // capacity kept across windows
     std::fill(traction_.begin(), traction_.end(), 0.0);
     loaded_ = 0;
@@ -123,42 +118,40 @@ class CoupledSolid {
       if (loads_.fields()[std::size_t(loads_.field_index("traction"))].components != 3)
         throw fsi::UserError("fsi-solid expects \"traction:3\" from its partner");
       index_.rebuild(loads_.ids());
-      const double inv_volume = 1.0 / m_.volume;
       for (std::size_t k = 0; k < nm; ++k) {
-        const std::ptrdiff_t pos = index_.find(markers_.id[k]);
+        const std::ptrdiff_t pos = index_.find(mk.id[k]);
         if (pos < 0) continue;
-        const auto i = std::size_t(markers_.particle[k]);
         const auto p = std::size_t(pos);
         for (int c = 0; c < 3; ++c) traction_[3 * k + std::size_t(c)] = t[3 * p + std::size_t(c)];
-        const double s = markers_.area[k] * inv_volume;
-        efx_[i] = t[3 * p] * s;
-        efy_[i] = t[3 * p + 1] * s;
-        efz_[i] = t[3 * p + 2] * s;
-        for (int c = 0; c < 3; ++c) force_[std::size_t(c)] += t[3 * p + std::size_t(c)] * markers_.area[k];
+        tx_[k] = t[3 * p];
+        ty_[k] = t[3 * p + 1];
+        tz_[k] = t[3 * p + 2];
+        for (int c = 0; c < 3; ++c) force_[std::size_t(c)] += t[3 * p + std::size_t(c)] * mk.area[k];
         ++loaded_;
       }
     }
-    verlet_.set_external_force(efx_, efy_, efz_);
+    solver_.set_marker_tractions(tx_, ty_, tz_);
   }
 
   void fill_markers(const fsi::AdvanceCommand& a) {
+    const SurfaceMarkers& mk = solver_.markers();
     if (out_part_.fields() != a.send_fields) out_part_.set_fields(a.send_fields);
-    const std::size_t n = markers_.size();
+    const std::size_t n = mk.size();
     out_part_.resize(n);
     out_part_.time = a.t1;
-    std::copy(markers_.id.begin(), markers_.id.end(), out_part_.ids().begin());
+    std::copy(mk.id.begin(), mk.id.end(), out_part_.ids().begin());
     for (std::size_t f = 0; f < out_part_.fields().size(); ++f) {
       const auto& spec = out_part_.fields()[f];
       auto v = out_part_.field(f);
       const std::vector<double>* src[3] = {nullptr, nullptr, nullptr};
       if (spec.name == "position" && spec.components == 3) {
-        src[0] = &markers_.x, src[1] = &markers_.y, src[2] = &markers_.z;
+        src[0] = &mk.x, src[1] = &mk.y, src[2] = &mk.z;
       } else if (spec.name == "velocity" && spec.components == 3) {
-        src[0] = &markers_.vx, src[1] = &markers_.vy, src[2] = &markers_.vz;
+        src[0] = &mk.vx, src[1] = &mk.vy, src[2] = &mk.vz;
       } else if (spec.name == "normal" && spec.components == 3) {
-        src[0] = &markers_.nx, src[1] = &markers_.ny, src[2] = &markers_.nz;
+        src[0] = &mk.nx, src[1] = &mk.ny, src[2] = &mk.nz;
       } else if (spec.name == "area" && spec.components == 1) {
-        std::copy(markers_.area.begin(), markers_.area.end(), v.begin());
+        std::copy(mk.area.begin(), mk.area.end(), v.begin());
         continue;
       } else {
         throw fsi::UserError("fsi-solid sends position:3, velocity:3, normal:3 and area:1, not \"" + spec.name +
@@ -171,6 +164,7 @@ class CoupledSolid {
 
   void finish(fsi::DoneReport& report) {
     // Force of the last window's tractions, max displacement, particles and the interface file.
+    const SurfaceMarkers& mk = solver_.markers();
     const std::array<double, 4> local{force_[0], force_[1], force_[2], double(loaded_)};
     std::array<double, 4> sum{};
     MPI_Allreduce(local.data(), sum.data(), 4, MPI_DOUBLE, MPI_SUM, m_.comm);
@@ -181,7 +175,7 @@ class CoupledSolid {
     }
     double gmax = 0.0;
     MPI_Allreduce(&dmax, &gmax, 1, MPI_DOUBLE, MPI_MAX, m_.comm);
-    unsigned long long nm = markers_.size(), gm = 0;
+    unsigned long long nm = mk.size(), gm = 0;
     MPI_Allreduce(&nm, &gm, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, m_.comm);
     report.metrics["force_x"] = sum[0];
     report.metrics["force_y"] = sum[1];
@@ -200,30 +194,31 @@ class CoupledSolid {
   }
 
   // One CSV per rank: the owned markers with the tractions they received in the last window.
-  void write_interface() const {
+  void write_interface() {
+    const SurfaceMarkers& mk = solver_.markers();
     std::ofstream f(out_ / ("interface_r" + std::to_string(link_.rank()) + ".csv"));
     f.precision(17);
     f << "id,x,y,z,nx,ny,nz,area,tx,ty,tz\n";
-    for (std::size_t k = 0; k < markers_.size(); ++k) {
-      f << markers_.id[k] << "," << markers_.x[k] << "," << markers_.y[k] << "," << markers_.z[k] << ","
-        << markers_.nx[k] << "," << markers_.ny[k] << "," << markers_.nz[k] << "," << markers_.area[k];
+    for (std::size_t k = 0; k < mk.size(); ++k) {
+      f << mk.id[k] << "," << mk.x[k] << "," << mk.y[k] << "," << mk.z[k] << ","
+        << mk.nx[k] << "," << mk.ny[k] << "," << mk.nz[k] << "," << mk.area[k];
       for (int c = 0; c < 3; ++c) f << "," << traction_[3 * k + std::size_t(c)];
       f << "\n";
     }
     if (!f) throw fsi::UserError("cannot write " + (out_ / "interface.csv").string());
   }
 
+  SolidSolver& solver_;
   SolidModel& m_;
-  VelocityVerlet verlet_;
   fsi::Participant& link_;
   std::string name_;
   fs::path out_;
   double dt_own_;  // s, the model's own step (stable limit × safety, or the scene's)
-  SolidSnapshot snapshot_;
-  SurfaceMarkers markers_;
+  SolidSolver::State saved_;  // state at the start of an implicit window
+  std::uint64_t loads_epoch_ = 0;  // marker-set epoch the stored tractions belong to
   fsi::InterfaceData loads_, out_part_;
   fsi::IdIndex index_;
-  std::vector<double> efx_, efy_, efz_;  // N/m^3, coupling force density per owned particle
+  std::vector<double> tx_, ty_, tz_;     // Pa, traction per marker of this window
   std::vector<double> traction_;         // Pa, last received traction per marker (3 per marker)
   std::array<double, 3> force_{};        // N, Σ t A over the owned markers of the last window
   std::size_t loaded_ = 0;
@@ -255,11 +250,11 @@ int serve(const fsi::ProgramArgs& args) {
     if (!link.coupled())
       throw fsi::UserError("the scene has [coupling]: fsi-solid joins a coupled run started by ./fsi run "
                            "(no coupler found)");
-    SolidModel model(params, link.comm());
-    CoupledSolid solid(model, link, name, fs::path(args.out_dir) / name);
+    SolidSolver solver(params, link.comm());
+    CoupledSolid solid(solver, link, name, fs::path(args.out_dir) / name);
     if (link.rank() == 0)
-      std::cout << "fsi-solid: coupled, " << model.lattice.size() << " particles, dt = " << model.dt << " s"
-                << std::endl;
+      std::cout << "fsi-solid: coupled, " << solver.model().lattice.size() << " particles, dt = " << solver.dt()
+                << " s" << std::endl;
     return solid.serve();
   } catch (const fsi::PeerFailure& e) {
     fsi::exit_without_finalize("fsi-solid " + name + ": peer failure: " + e.what(), 4);

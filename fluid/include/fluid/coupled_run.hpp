@@ -1,0 +1,23 @@
+#pragma once
+// fsi-fluid as a coupled participant (a scene with [coupling]; docs/protocol.md). Per Advance
+// window [t0, t1] the fluid receives the solid's surface markers (replicated on every rank:
+// position:3, velocity:3, normal:3, area:1), advances t0 -> t1 in equal steps no larger than
+// max_dt and its own stable step, and sends back "traction:3" (Pa) at the markers of its own
+// block (coupled_traction.hpp), ids preserved. Implicit windows save the state in memory at
+// iteration 0 and restore it before later ones (same step count per iteration). Checkpoint /
+// Restore use the fluid's HDF5 checkpoint (DIR/<name>.h5). Done.suggested_dt = the next stable
+// step. The coupling is one-way for now: the markers do not act on the flow (no IBM yet).
+// Outputs go to OUT/<name>/ (history.csv per fluid step, fields, interface.csv at Stop).
+#include "fsi/program_args.hpp"
+
+namespace fsi::fluid {
+
+// True when the scene given on the command line has a [coupling] section (then fsi-fluid joins
+// a coupled run). False if the scene cannot be read (the standalone path reports that).
+bool coupled_scene(const fsi::ProgramArgs& args);
+
+// Validates the scene (--check: and exits), initialises MPI, joins the run and serves commands.
+// Returns the exit code; a dead coupler ends the process via exit_without_finalize (status 4).
+int coupled_main(const fsi::ProgramArgs& args);
+
+}  // namespace fsi::fluid
