@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "fluid/checkpoint.hpp"
 #include "fluid/driver.hpp"
@@ -63,6 +64,20 @@ TEST(FluidRestart, BitwiseOnSameRanksRoundOffOnOther) {
   a.run();
   const auto cp6 = checkpoint_path(dir / "a", 6);
   ASSERT_TRUE(std::filesystem::exists(cp6));
+  // Outputs of a run: history.csv (header, step 0, 12 steps), final fields + XDMF series.
+  int rank0 = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank0);
+  if (rank0 == 0) {
+    std::ifstream h(dir / "a" / "history.csv");
+    std::string line, header;
+    std::getline(h, header);
+    EXPECT_EQ(header, "step,time,dt,kinetic_energy,max_divergence,flow_rate,pressure_drop");
+    int rows = 0;
+    while (std::getline(h, line)) ++rows;
+    EXPECT_EQ(rows, 13);
+    EXPECT_TRUE(std::filesystem::exists(dir / "a" / "fields" / "fluid_0000000012.h5"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "a" / "fluid.xmf"));
+  }
 
   FluidDriver b(cfg, MPI_COMM_WORLD, dir / "b");
   b.run(cp6);
