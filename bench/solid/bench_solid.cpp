@@ -14,6 +14,7 @@
 #include <cstring>
 #include <string>
 
+#include "fsi/solid/bond_kernel.hpp"
 #include "fsi/solid/integrator.hpp"
 #include "fsi/solid/model.hpp"
 #include "fsi/timer.hpp"
@@ -54,6 +55,14 @@ int main(int argc, char** argv) {
   const double wall = fsi::wall_seconds() - t0;
   double cpu = 0.0;  // the slowest rank's CPU time (MPI waits busy-poll, so they count)
   MPI_Allreduce(&cpu_local, &cpu, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  // Kernel only (no exchange, no synchronisation): the sum over ranks of each rank's bond rate
+  // by its own CPU time — the parallel efficiency of the compute, free of the waits that a
+  // loaded machine adds to the whole-step figure.
+  const double k0 = fsi::process_cpu_seconds();
+  for (int s = 0; s < steps; ++s) compute_bond_forces(model);
+  const double kernel_rate_local = double(model.bonds.size()) * steps / (fsi::process_cpu_seconds() - k0);
+  double kernel_rate = 0.0;
+  MPI_Allreduce(&kernel_rate_local, &kernel_rate, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   std::int64_t nb = std::int64_t(model.bonds.size()), nbg = 0;
   MPI_Allreduce(&nb, &nbg, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
   const std::int64_t broken = model.global_broken_bonds();
@@ -69,6 +78,7 @@ int main(int argc, char** argv) {
     std::printf("%s_wall: %.4g bonds/s\n", contact ? "solid_bonds_per_s_contact" : "solid_bonds_per_s",
                 double(nbg) * steps / wall);
     std::printf("solid_bytes_per_bond: %.3f B\n", model.bonds.bytes_per_bond());
+    std::printf("solid_kernel_bonds_per_s: %.4g bonds/s\n", kernel_rate);
     const auto& t = verlet.timers();  // rank 0, wall time, whole run incl. warm-up
     std::printf("solid_rank0_wall_breakdown: bonds %.3f exchange %.3f contact %.3f integrate %.3f guard %.3f s\n",
                 t.bonds.seconds(), t.exchange.seconds(), t.contact.seconds(), t.integrate.seconds(),

@@ -19,3 +19,6 @@ echo "$one" | grep -E '^solid_(bonds_per_s|bytes_per_bond):'
 echo "$onec" | grep -E '^solid_bonds_per_s_contact:'
 echo "solid_bonds_per_s_2ranks: $r2 bonds/s"
 python3 -c "print('solid_speedup_2ranks: %.3f x' % ($r2 / $r1))"
+k1=$(echo "$one" | sed -n 's/^solid_kernel_bonds_per_s: \([^ ]*\).*/\1/p')
+k2=$(echo "$two" | sed -n 's/^solid_kernel_bonds_per_s: \([^ ]*\).*/\1/p')
+python3 -c "print('solid_kernel_speedup_2ranks: %.3f x' % ($k2 / $k1))"
