@@ -51,6 +51,7 @@ void to_proto(const AdvanceCommand& c, v1::Advance& out) {
   out.set_iteration(c.iteration);
   out.set_implicit(c.implicit);
   to_proto(c.send_fields, *out.mutable_send_fields());
+  for (const auto& [k, v] : c.settings) (*out.mutable_settings())[k] = v;
 }
 
 AdvanceCommand from_proto(const v1::Advance& in) {
@@ -62,6 +63,7 @@ AdvanceCommand from_proto(const v1::Advance& in) {
   c.iteration = in.iteration();
   c.implicit = in.implicit();
   c.send_fields = from_proto(in.send_fields());
+  c.settings = std::map<std::string, std::string>(in.settings().begin(), in.settings().end());
   return c;
 }
 

@@ -211,6 +211,7 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
   Totals totals;
   const std::int64_t every = ck.integer("every");
   const double t_start = st.t;
+  std::size_t phase_of_last_window = phases.size();  // none yet: a restart resends the phase settings
   const double eps = 1e-12 * std::max(1.0, t_end);
   try {
     while (st.t < t_end - eps) {
@@ -229,6 +230,14 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
       if (ph + 1 < phases.size()) t1 = std::min(t1, phases[ph + 1].start);  // adaptive windows stop at phases
       if (t_end - t1 < eps) t1 = t_end;
       const double dt = t1 - st.t;
+      // phase settings go with the first window of the phase (and with a restart's first one)
+      const bool phase_start = st.window == 0 || ph != phase_of_last_window;
+      for (PeerParticipant* p : {&first, &second}) {
+        const auto it = phases[ph].settings.find(p->name());
+        p->set_settings(phase_start && it != phases[ph].settings.end() ? it->second
+                                                                       : std::map<std::string, std::string>{});
+      }
+      phase_of_last_window = ph;
       WindowStats s = scheme->run_window(st.window, st.t, t1, dt / phases[ph].substeps_first,
                                          dt / phases[ph].substeps_second);
       std::vector<double> row = s.csv_row();

@@ -62,6 +62,9 @@ const fsi::config::Schema& coupler_schema() {
            {"acceleration", Type::String, "\"\"", "", "Acceleration method (empty = unchanged)."},
            {"substeps_first", Type::Int, "0", "", "Substeps of the first participant (0 = unchanged).", 0.0},
            {"substeps_second", Type::Int, "0", "", "Substeps of the second participant (0 = unchanged).", 0.0},
+           {"settings", Type::StringList, "[]", "",
+            "Participant settings switched at the phase start, as \"participant.key=value\" (e.g. "
+            "\"solid.breaking=true\"); each participant documents the keys it accepts."},
        },
        true},
       {"verification",

@@ -53,7 +53,11 @@ LaunchPlan check_scene(fsi::config::Scene& scene) {
   const std::string first = c.string("first");
   if (!first.empty() && first != names[0] && first != names[1])
     c.fail("first", "'" + first + "' is not a participant (" + names[0] + ", " + names[1] + ")");
-  make_phases(scene);  // validates the schedule
+  for (const auto& phase : make_phases(scene))  // validates the schedule
+    for (const auto& [who, settings] : phase.settings)
+      if (who != names[0] && who != names[1])
+        throw UserError(scene.file() + ": [[schedule]] '" + phase.name + "' has settings for '" + who +
+                        "', which is not a participant (" + names[0] + ", " + names[1] + ")");
   return plan;
 }
 

@@ -60,6 +60,13 @@ std::vector<Phase> make_phases(const fsi::config::Scene& scene) {
     if (!s.string("acceleration").empty()) next.scheme.acceleration.method = s.string("acceleration");
     if (s.integer("substeps_first") > 0) next.substeps_first = int(s.integer("substeps_first"));
     if (s.integer("substeps_second") > 0) next.substeps_second = int(s.integer("substeps_second"));
+    next.settings.clear();
+    for (const auto& entry : s.strings("settings")) {
+      const auto dot = entry.find('.'), eq = entry.find('=');
+      if (dot == std::string::npos || eq == std::string::npos || dot == 0 || eq < dot + 2)
+        s.fail("settings", "entry '" + entry + "' must be \"participant.key=value\"");
+      next.settings[entry.substr(0, dot)][entry.substr(dot + 1, eq - dot - 1)] = entry.substr(eq + 1);
+    }
     if (next.start == 0.0) phases.back() = next;  // a phase at t = 0 replaces [coupling]'s
     else phases.push_back(next);
   }

@@ -37,7 +37,8 @@ int serve(fsi::Participant& link, const fsi::config::Scene& scene, const fsi::Pr
   const int idx = mass.which() - 1;
   const bool root = link.rank() == 0;
   std::ofstream trajectory;
-  if (root && own.boolean("trajectory")) {
+  bool write_trajectory = own.boolean("trajectory");
+  if (root) {
     trajectory.open(fs::path(args.out_dir) / (args.name + ".csv"), std::ios::app);
     trajectory.precision(17);
     if (trajectory.tellp() == 0) trajectory << "t,x,v,x_exact\n";
@@ -51,7 +52,7 @@ int serve(fsi::Participant& link, const fsi::config::Scene& scene, const fsi::Pr
     pending = false;
     const double x_exact = exact.at(t_now).x[idx];
     error_max = std::max(error_max, std::abs(mass.position() - x_exact));
-    if (root && trajectory.is_open())
+    if (root && write_trajectory)
       trajectory << t_now << "," << mass.position() << "," << mass.velocity() << "," << x_exact << "\n";
   };
   fsi::InterfaceData in, out({{mass.which() == 1 ? OscillatorMass::position_field : OscillatorMass::force_field, 1}}, 1);
@@ -63,6 +64,17 @@ int serve(fsi::Participant& link, const fsi::config::Scene& scene, const fsi::Pr
     switch (c.kind) {
       case fsi::CommandKind::Advance: {
         const auto& a = c.advance;
+        // schedule-phase settings: only "trajectory" (true|false) is known here
+        for (const auto& [key, val] : a.settings) {
+          if (key != "trajectory" || (val != "true" && val != "false")) {
+            link.error(args.name + ": unknown phase setting '" + key + "=" + val +
+                           "' (fsi-oscillator accepts trajectory=true|false)",
+                       fsi::ErrorKind::User);
+            return 1;
+          }
+          accept();  // rows of the previous phase use the previous setting
+          write_trajectory = val == "true";
+        }
         link.receive(in);
         std::optional<double> received;
         if (in.size() > 0) received = in.values()[0];

@@ -22,6 +22,8 @@ struct AdvanceCommand {
   std::uint32_t iteration = 0;
   bool implicit = false;
   std::vector<FieldSpec> send_fields;  // what the participant must send back with done()
+  // Schedule-phase settings that apply from this window on (only in a phase's first window).
+  std::map<std::string, std::string> settings;
 
   // Implicit windows: save the state at iteration 0, restore it before every later iteration.
   bool must_save() const { return implicit && iteration == 0; }

@@ -1,6 +1,7 @@
 #pragma once
 // The coupling schemes' Participant backed by the transport's PeerLink: converts window
 // requests into Advance commands and interface data between the two representations.
+#include <map>
 #include <vector>
 
 #include "coupler/scheme_participant.hpp"
@@ -16,6 +17,9 @@ class PeerParticipant final : public Participant {
   void start_advance(const WindowRequest& request, const InterfaceData& in) override;
   WindowResult finish_advance(InterfaceData& out) override;
   fsi::PeerLink& link() { return link_; }
+  // Schedule-phase settings sent with every Advance until cleared (the driver sets them for the
+  // first window of a phase).
+  void set_settings(std::map<std::string, std::string> settings) { command_.settings = std::move(settings); }
 
  private:
   fsi::PeerLink& link_;

@@ -1,6 +1,7 @@
 #pragma once
 // The schedule as the driver uses it: the settings in force at each time (shared/DESIGN.md §3:
 // a phase is skipped work, not a flag checked in a hot loop).
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct Phase {
   SchemeSettings scheme;
   int substeps_first = 1;
   int substeps_second = 1;
+  // participant name -> settings sent to it when the phase starts ("NAME.key=value" entries)
+  std::map<std::string, std::map<std::string, std::string>> settings;
 };
 
 // Phase 0 comes from [coupling]; each [[schedule]] entry starts a later one. Validates names

@@ -21,6 +21,7 @@ start = 1.0
 name = "implicit"
 scheme = "serial-implicit"
 substeps_second = 4
+settings = ["mass1.trajectory=false"]
 '''
 scene = os.path.join(a.work, "schedule.toml")
 with open(scene, "w") as f:
@@ -42,5 +43,15 @@ rep.check("implicit_iterates", max(float(x["iterations"]) for x in late), 2, 0, 
 sub = "substeps_second"
 rep.check("substeps_before", max(float(x[sub]) for x in early), 1, 0, "equal")
 rep.check("substeps_after", min(float(x[sub]) for x in late), 4, 0, "equal")
+traj = list(csv.DictReader(open(os.path.join(out_dir, "mass1.csv"))))
+rep.check("phase_setting_stops_mass1_trajectory", max(float(x["t"]) for x in traj), 1.0, 1e-12, "abs")
+rep.check("mass2_trajectory_goes_on", max(float(x["t"]) for x in csv.DictReader(open(os.path.join(out_dir, "mass2.csv")))),
+          2.0, 1e-12, "abs")
+bad = os.path.join(a.work, "bad_setting.toml")
+with open(bad, "w") as f:
+    f.write(text.replace("mass1.trajectory=false", "mass1.colour=blue"))
+rc, bad_out, *_ = r.run(bad, "bad_setting", ["run.end_time=2.0"])
+rep.check("unknown_setting_fails", rc, 1, 0, "at_least")
+rep.check("unknown_setting_named", 1.0 if "unknown phase setting 'colour=blue'" in bad_out else 0.0, 1.0, 0, "equal")
 rep.check("phase_logged", 1.0 if "phase 'implicit'" in out else 0.0, 1.0, 0, "equal")
 rep.finish()
