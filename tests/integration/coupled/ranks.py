@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""The coupled exchange does not depend on the rank counts: the fluid on 1, 2 (default) and 4
+(2 x 2 pencils) ranks and the solid on 1 and 2 ranks give the same tractions at every marker id
+to round-off (the fluid's Poisson solves differ in summation order only), and the same number
+of markers, each evaluated by exactly one fluid rank (fluid.force = solid.force)."""
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
+from fsi_testlib import Report, Runner, args  # noqa: E402
+import interface_csv  # noqa: E402
+
+a = args()
+r = Runner(a.root, a.bin, a.work)
+rep = Report("coupled_ranks", os.path.join(a.work, "metrics.json"))
+scene = r.scene("configs/verification/coupled_poiseuille_block.toml")
+layouts = {"f1_s1": (1, 1), "f2_s1": (2, 1), "f4_s2": (4, 2)}
+with open(scene) as f:
+    text0 = f.read()
+rows, values = {}, {}
+for name, (nf, ns) in layouts.items():
+    # --set cannot address one [[participant]] entry: write a copy with the rank counts changed
+    counts = iter((nf, ns))
+    text = re.sub(r"(?m)^ranks = \d+$", lambda _: f"ranks = {next(counts)}", text0)
+    path = os.path.join(a.work, f"{name}.toml")
+    with open(path, "w") as f:
+        f.write(text)
+    rc, text, m, out, secs = r.run(path, name, ["run.end_time=0.2"])
+    if rc != 0:
+        print(text[-3000:])
+    rep.check(f"{name}_exit_code", rc, 0, 0, "equal")
+    rep.value(f"{name}_wall_s", secs)
+    rows[name], values[name] = interface_csv.read(out), (m or {}).get("values", {})
+    rep.check(f"{name}_markers_loaded", values[name].get("solid.markers_loaded", -1), 152, 0, "equal")
+    rep.check(f"{name}_fluid_force_equals_solid", values[name].get("fluid.force_x", float("nan")),
+              values[name].get("solid.force_x", float("inf")), 1e-15, "abs")
+for name in ("f2_s1", "f4_s2"):
+    rep.check(f"{name}_vs_f1_s1_traction", interface_csv.max_traction_difference(rows["f1_s1"], rows[name]), 1e-12,
+              0, "at_most")
+rep.finish()
