@@ -52,7 +52,10 @@ void Stepper::step(FluidState& s, double dt) {
   for (int r = 0; r < 3; ++r) {
     const double dt_sub = Rk3::gamma[r] * dt;
     predictor(s, r, dt);                                // u* = u + Δt(α H + β H_old − γ∇p/ρ)
-    if (hook_) hook_->apply(s.vel, dt_sub, s.time);     // û = u* + Δt_r q  (IBM forcing)
+    if (hook_) {                                        // û = u* + Δt_r q  (IBM forcing)
+      fill_velocity_ghosts(s.vel);  // the delta kernel reads across block edges
+      hook_->apply(s.vel, dt_sub, s.time);
+    }
     forcing_shift += constrain_fluxes(s.vel, r, dt);    // flow rate / outflow mass flux
     projection(s, r, dt);                               // ∇²φ = ρ∇·û/(γΔt); u = û − γΔt∇φ/ρ; p += φ
     std::swap(rhs_, rhs_old_);

@@ -25,7 +25,9 @@ class PoissonSolver;
 class ForcingHook {
  public:
   virtual ~ForcingHook() = default;
-  // dt_sub = γ_r Δt, the substep's share of the step; time = start of the step.
+  // dt_sub = γ_r Δt, the substep's share of the step; time = start of the step. u_star's
+  // ghosts (halos and boundary values) are up to date on entry; the hook changes interior
+  // values only (the stepper re-applies boundary conditions and halos after it).
   virtual void apply(Velocity& u_star, double dt_sub, double time) = 0;
 };
 
