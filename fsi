@@ -51,7 +51,7 @@ cmd_build() {
   cmake --build "$BUILD" -j "$JOBS"
 }
 
-ensure_built() { cmd_build >/dev/null || cmd_build; }
+ensure_built() { cmd_build; }
 
 cmd_run() {
   ensure_built
