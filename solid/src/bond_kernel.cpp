@@ -9,7 +9,7 @@ namespace fsi::solid {
 namespace {
 
 template <bool Break>
-BondPass bond_loop(SolidModel& m) {
+BondPass bond_loop(SolidModel& m, const std::int32_t* rows, std::int32_t n) {
   const std::int64_t* __restrict row = m.bonds.row.data();
   const std::int32_t* __restrict nbr = m.bonds.nbr.data();
   const std::uint16_t* __restrict off = m.bonds.off.data();
@@ -28,8 +28,8 @@ BondPass bond_loop(SolidModel& m) {
   const double s0 = m.material.s0;
   std::int64_t broken = 0;
   double broken_lw = 0.0;  // Σ |ξ| |ω| of the bonds broken now
-  const std::int32_t n = m.n_own;
-  for (std::int32_t i = 0; i < n; ++i) {
+  for (std::int32_t k = 0; k < n; ++k) {
+    const std::int32_t i = rows ? rows[k] : k;
     const double xi = x[i], yi = y[i], zi = z[i];
     double ax = 0.0, ay = 0.0, az = 0.0, intact = 0.0, nb = 0.0, lw = 0.0;
     const std::int64_t b0 = row[i], b1 = row[i + 1];
@@ -74,8 +74,22 @@ BondPass bond_loop(SolidModel& m) {
 
 }  // namespace
 
+namespace {
+BondPass finish_pass(SolidModel& m, const BondPass& pass) {
+  m.broken_bonds += pass.newly_broken;
+  m.fracture_energy_local += pass.fracture_energy;
+  if (pass.newly_broken > 0) ++m.bond_epoch;
+  return pass;
+}
+}  // namespace
+
+BondPass compute_bond_forces(SolidModel& m, const std::vector<std::int32_t>& rows) {
+  const auto n = std::int32_t(rows.size());
+  return finish_pass(m, m.params.breaking ? bond_loop<true>(m, rows.data(), n) : bond_loop<false>(m, rows.data(), n));
+}
+
 BondPass compute_bond_forces(SolidModel& m) {
-  const BondPass pass = m.params.breaking ? bond_loop<true>(m) : bond_loop<false>(m);
+  const BondPass pass = m.params.breaking ? bond_loop<true>(m, nullptr, m.n_own) : bond_loop<false>(m, nullptr, m.n_own);
   m.broken_bonds += pass.newly_broken;
   m.fracture_energy_local += pass.fracture_energy;
   if (pass.newly_broken > 0) ++m.bond_epoch;

@@ -33,6 +33,11 @@ GhostExchange::GhostExchange(MPI_Comm comm, std::int32_t, std::span<const std::i
 }
 
 void GhostExchange::exchange(std::span<double* const> arrays) const {
+  begin(arrays);
+  finish(arrays);
+}
+
+void GhostExchange::begin(std::span<double* const> arrays) const {
   if (peers_.empty()) return;
   const std::size_t nc = arrays.size();
   FSI_ASSERT(nc <= kMaxComponents);
@@ -40,7 +45,7 @@ void GhostExchange::exchange(std::span<double* const> arrays) const {
   int nreq = 0;
   for (const auto& p : peers_) {
     const std::size_t n = std::size_t(p.recv_count);
-    MPI_Irecv(recv_buf_.data() + ro, int(nc * n), MPI_DOUBLE, p.rank, 71, comm_, &requests_[nreq++]);
+    MPI_Irecv(recv_buf_.data() + ro, int(nc * n), MPI_DOUBLE, p.rank, 71, comm_, &requests_[std::size_t(nreq++)]);
     ro += nc * n;
   }
   for (const auto& p : peers_) {
@@ -50,11 +55,18 @@ void GhostExchange::exchange(std::span<double* const> arrays) const {
       const double* a = arrays[c];
       for (std::size_t k = 0; k < n; ++k) buf[c * n + k] = a[p.send[k]];
     }
-    MPI_Isend(buf, int(nc * n), MPI_DOUBLE, p.rank, 71, comm_, &requests_[nreq++]);
+    MPI_Isend(buf, int(nc * n), MPI_DOUBLE, p.rank, 71, comm_, &requests_[std::size_t(nreq++)]);
     so += nc * n;
   }
-  MPI_Waitall(nreq, requests_.data(), MPI_STATUSES_IGNORE);
-  ro = 0;
+  pending_ = nreq;
+}
+
+void GhostExchange::finish(std::span<double* const> arrays) const {
+  if (peers_.empty()) return;
+  const std::size_t nc = arrays.size();
+  MPI_Waitall(pending_, requests_.data(), MPI_STATUSES_IGNORE);
+  pending_ = 0;
+  std::size_t ro = 0;
   for (const auto& p : peers_) {
     const std::size_t n = std::size_t(p.recv_count);
     for (std::size_t c = 0; c < nc; ++c) {

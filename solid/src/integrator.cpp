@@ -31,12 +31,25 @@ void VelocityVerlet::set_external_force(std::span<const double> fx, std::span<co
 }
 
 void VelocityVerlet::compute_forces() {
-  timers_.exchange.start();
-  m_.exchange_positions();
-  timers_.exchange.stop();
-  timers_.bonds.start();
-  compute_bond_forces(m_);
-  timers_.bonds.stop();
+  if (m_.nranks == 1) {
+    timers_.bonds.start();
+    compute_bond_forces(m_);
+    timers_.bonds.stop();
+  } else {
+    // Interior rows need no ghost: compute them while the ghost positions travel.
+    timers_.exchange.start();
+    m_.begin_exchange_positions();
+    timers_.exchange.stop();
+    timers_.bonds.start();
+    compute_bond_forces(m_, m_.interior_rows);
+    timers_.bonds.stop();
+    timers_.exchange.start();
+    m_.finish_exchange_positions();
+    timers_.exchange.stop();
+    timers_.bonds.start();
+    compute_bond_forces(m_, m_.boundary_rows);
+    timers_.bonds.stop();
+  }
   if (m_.params.contact) {
     timers_.contact.start();
     if (contact_needs_rebuild(m_)) build_contact_list(m_);

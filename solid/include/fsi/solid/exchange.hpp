@@ -34,6 +34,9 @@ class GhostExchange {
   static constexpr std::size_t kMaxComponents = 6;
   // Copies owned values into the peers' ghost slots for up to kMaxComponents arrays of length n_local.
   void exchange(std::span<double* const> arrays) const;
+  // The same in two halves, so work that needs no ghost can run in between (same arrays).
+  void begin(std::span<double* const> arrays) const;
+  void finish(std::span<double* const> arrays) const;
   const std::vector<Peer>& peers() const { return peers_; }
 
  private:
@@ -41,6 +44,7 @@ class GhostExchange {
   std::vector<Peer> peers_;
   mutable std::vector<double> send_buf_, recv_buf_;
   mutable std::vector<MPI_Request> requests_;
+  mutable int pending_ = 0;
 };
 
 }  // namespace fsi::solid

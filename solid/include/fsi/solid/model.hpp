@@ -97,6 +97,8 @@ class SolidModel {
   std::vector<std::uint8_t> marker_allowed;  // n_own: not clamped, not in a nomarker region
   std::vector<std::int32_t> face_bond;       // 6 per owned particle: bond id of ±x,±y,±z or -1
   BondList bonds;
+  std::vector<std::int32_t> interior_rows;  // owned rows whose partners are all owned
+  std::vector<std::int32_t> boundary_rows;  // owned rows with a ghost partner
   GhostExchange exchange;          // bond ghosts (fixed)
   GhostExchange contact_exchange;  // contact ghosts (rebuilt with the contact list)
   ContactList contact;
@@ -108,8 +110,10 @@ class SolidModel {
   std::uint64_t bond_epoch = 1;       // incremented whenever bonds break or are restored
   bool bonds_changed = false;         // set by code that edits bond weights; folded into bond_epoch
 
-  // Ghost positions from their owners.
+  // Ghost positions from their owners (begin/finish: the same in two halves).
   void exchange_positions();
+  void begin_exchange_positions();
+  void finish_exchange_positions();
   // Silling–Askari limit: min_i √(2ρ / Σ_j (c |ω|/|ξ|) V_j [+ contact springs]), all ranks.
   double stable_dt() const;
   // Sets dt from params (refuses a user dt above the limit unless allowed).
