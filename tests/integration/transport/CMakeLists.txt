@@ -9,7 +9,7 @@ target_link_libraries(transport_bad_peer PRIVATE fsi_common)
 
 set(fsi_transport_cases mpmd separate kill_participant_mpmd kill_participant_separate
     kill_coupler_mpmd kill_coupler_separate bad_hello standalone
-    hang_participant_separate)
+    hang_participant_separate blow_up_separate)
 foreach(c ${fsi_transport_cases})
   add_test(NAME integration.transport.${c}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${c} $<TARGET_FILE_DIR:transport_echo_coupler>

@@ -137,6 +137,8 @@ int main(int argc, char** argv) {
     return status;
   } catch (const fsi::PeerFailure& e) {
     fsi::exit_without_finalize(std::string("coupler: ") + e.what(), 3);
+  } catch (const fsi::BlowUpError& e) {
+    fsi::exit_without_finalize(std::string("coupler: blow-up: ") + e.what(), 4);
   } catch (const std::exception& e) {
     fsi::exit_without_finalize(std::string("coupler: ") + e.what(), 2);
   }

@@ -3,6 +3,7 @@
 //   --mode=replicated|by-id   how it receives (by-id needs --points=N: ids 0..N-1)
 //   --die-at-window=K         rank 0 kills itself (SIGKILL) when Advance window K arrives
 //   --hang-at-window=K --pid-file=F   rank 0 writes its pid to F and stops itself (SIGSTOP)
+//   --blow-up-at-window=K     all ranks report Error(KIND_BLOW_UP) for window K and exit 5
 #include <unistd.h>
 
 #include <csignal>
@@ -35,6 +36,7 @@ int run(int argc, char** argv) {
   const long points = std::stol(arg_value(argc, argv, "--points", "0"));
   const long hang_at = std::stol(arg_value(argc, argv, "--hang-at-window", "-1"));
   const std::string pid_file = arg_value(argc, argv, "--pid-file", "");
+  const long blow_up_at = std::stol(arg_value(argc, argv, "--blow-up-at-window", "-1"));
   auto p = fsi::Participant::bootstrap(options);
   if (!p.coupled()) {
     if (p.rank() == 0) std::printf("echo %s: standalone, nothing to do\n", options.name.c_str());
@@ -67,6 +69,11 @@ int run(int argc, char** argv) {
     if (static_cast<long>(a.window) == hang_at && rank == 0) {
       std::ofstream(pid_file) << ::getpid() << "\n";
       std::raise(SIGSTOP);  // a hung process: alive, connected, silent
+    }
+    if (static_cast<long>(a.window) == blow_up_at) {
+      p.error("NaN in field 'echo' at window " + std::to_string(a.window), fsi::ErrorKind::BlowUp);
+      if (rank == 0) std::printf("echo %s: reported a blow-up\n", options.name.c_str());
+      return 5;
     }
     saves += a.must_save() ? 1 : 0;
     restores += a.must_restore() ? 1 : 0;

@@ -113,6 +113,19 @@ case "$CASE" in
     grep -q "participant 'b' died or hangs: no message for" "$DIR/coupler.out" || fail "no clear message naming 'b'"
     [ "$(rc a)" != 0 ] || fail "participant a exited 0"
     ;;
+  blow_up_separate)
+    # b answers Advance with Error(KIND_BLOW_UP): the coupler stops the run naming b and the
+    # reason, tells a, and everyone exits non-zero.
+    start_server
+    bg_run coupler $(MS) -np 1 $COUPLER --fsi-endpoint=$EP --windows=100000
+    bg_run a $(MS) -np 1 $ECHO --fsi-endpoint=$EP --fsi-token=$TOKEN --fsi-name=a
+    bg_run b $(MS) -np 2 $ECHO --fsi-endpoint=$EP --fsi-token=$TOKEN --fsi-name=b --blow-up-at-window=3
+    wait_for coupler 30; wait_for a 15; wait_for b 15
+    [ "$(rc coupler)" != 0 ] && [ "$(rc a)" != 0 ] && [ "$(rc b)" != 0 ] || fail "a zero exit status"
+    grep -q "blow-up: participant 'b' failed: NaN in field 'echo' at window 3" "$DIR/coupler.out" ||
+      fail "coupler message does not name b and the blow-up"
+    grep -q "the coupler stops" "$DIR/a.out" || fail "a was not told why the run stopped"
+    ;;
   kill_coupler_separate)
     start_server
     bg_run coupler $(MS) -np 1 $COUPLER --fsi-endpoint=$EP --windows=100000 --die-at-window=3
