@@ -3,6 +3,8 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -59,10 +61,12 @@ class CoupledSolid {
           break;
         case fsi::CommandKind::Checkpoint:
           write_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
+          write_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
           link_.done(report);
           break;
         case fsi::CommandKind::Restore:
           read_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
+          read_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
           solver_.integrator().compute_forces();
           solver_.markers();
           link_.done(report);
@@ -77,8 +81,14 @@ class CoupledSolid {
 
  private:
   void advance(const fsi::AdvanceCommand& a, fsi::DoneReport& report) {
-    if (a.must_save()) solver_.save_state(saved_);
-    if (a.must_restore()) solver_.restore_state(saved_);
+    if (a.must_save()) {
+      solver_.save_state(saved_);
+      impulse_saved_ = impulse_;
+    }
+    if (a.must_restore()) {
+      solver_.restore_state(saved_);
+      impulse_ = impulse_saved_;
+    }
     link_.receive(loads_);
     if (std::abs(m_.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)))
       throw fsi::UserError("the solid is at t = " + std::to_string(m_.time) + " s but window " +
@@ -87,6 +97,7 @@ class CoupledSolid {
     apply_loads();
     m_.dt = a.max_dt > 0.0 ? std::min(dt_own_, a.max_dt) : dt_own_;
     const long steps = solver_.advance(a.t1);
+    for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
     m_.dt = dt_own_;
     substeps_total_ += steps;
     // A rebuilt marker set (bonds broke) no longer matches the tractions stored per marker.
@@ -181,6 +192,21 @@ class CoupledSolid {
     report.metrics["force_y"] = sum[1];
     report.metrics["force_z"] = sum[2];
     report.metrics["markers_loaded"] = sum[3];
+    // Momentum balance: the coupling forces are the only external ones on free particles.
+    std::array<double, 6> pi{impulse_[0], impulse_[1], impulse_[2], 0.0, 0.0, 0.0};
+    const double mass = m_.material.density * m_.volume;
+    for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+      pi[3] += mass * m_.vx[i];
+      pi[4] += mass * m_.vy[i];
+      pi[5] += mass * m_.vz[i];
+    }
+    std::array<double, 6> gpi{};
+    MPI_Allreduce(pi.data(), gpi.data(), 6, MPI_DOUBLE, MPI_SUM, m_.comm);
+    for (int c = 0; c < 3; ++c) {
+      const std::string axis(1, char('x' + c));
+      report.metrics["impulse_" + axis] = gpi[std::size_t(c)];
+      report.metrics["momentum_" + axis] = gpi[std::size_t(c) + 3];
+    }
     report.metrics["markers"] = double(gm);
     report.metrics["max_displacement"] = gmax;
     report.metrics["broken_bonds"] = double(m_.global_broken_bonds());
@@ -191,6 +217,28 @@ class CoupledSolid {
     ParticleOutput output(m_, out_);
     output.write();
     write_interface();
+  }
+
+  // The accumulated coupling impulse of this rank (hex floats: exact) next to the checkpoint.
+  void write_impulse(const fs::path& file) const {
+    std::array<double, 3> all{};
+    std::vector<double> parts(3 * std::size_t(link_.size()));
+    MPI_Gather(impulse_.data(), 3, MPI_DOUBLE, parts.data(), 3, MPI_DOUBLE, 0, m_.comm);
+    if (link_.rank() != 0) return;
+    for (int r = 0; r < link_.size(); ++r)
+      for (int c = 0; c < 3; ++c) all[std::size_t(c)] += parts[3 * std::size_t(r) + std::size_t(c)];
+    char text[128];
+    std::snprintf(text, sizeof text, "%a %a %a\n", all[0], all[1], all[2]);
+    fsi::write_file_atomic(file, text);
+  }
+  // Restored impulse goes to rank 0 (only the sum over ranks is reported).
+  void read_impulse(const fs::path& file) {
+    impulse_ = {0.0, 0.0, 0.0};
+    if (link_.rank() != 0) return;
+    std::ifstream in(file);
+    std::string v[3];
+    if (!(in >> v[0] >> v[1] >> v[2])) throw fsi::UserError("cannot read " + file.string());
+    for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] = std::strtod(v[c].c_str(), nullptr);
   }
 
   // One CSV per rank: the owned markers with the tractions they received in the last window.
@@ -221,6 +269,7 @@ class CoupledSolid {
   std::vector<double> tx_, ty_, tz_;     // Pa, traction per marker of this window
   std::vector<double> traction_;         // Pa, last received traction per marker (3 per marker)
   std::array<double, 3> force_{};        // N, Σ t A over the owned markers of the last window
+  std::array<double, 3> impulse_{}, impulse_saved_{};  // N s, Σ over windows of force_ (t1 − t0)
   std::size_t loaded_ = 0;
   long substeps_total_ = 0;
 };

@@ -1,6 +1,6 @@
 # fsi-fluid + fsi-solid + fsi-coupler through the launcher (tools/fsi_run.py), and the fluid's
 # traction sampler against manufactured fields. Each test writes metrics.json in its work dir.
-foreach(case poiseuille_block)
+foreach(case poiseuille_block startup_momentum)
   add_test(NAME verification_coupled_${case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${case}.py --root ${CMAKE_SOURCE_DIR}
             --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/${case})

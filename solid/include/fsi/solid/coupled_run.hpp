@@ -6,10 +6,12 @@
 // t0 -> t1 with velocity Verlet in equal substeps ≤ min(max_dt, stable dt), and send this rank's
 // surface markers (position:3, velocity:3, normal:3, area:1 — whatever send_fields asks, in its
 // order). Implicit windows save the state in memory at iteration 0 and restore it before later
-// iterations (SolidSolver::save_state, solver.hpp). Checkpoint / Restore use the solid's own checkpoint file
-// (DIR/<name>.bin). Stop writes particles (HDF5/XDMF) and OUT/<name>/interface_r<rank>.csv (the
-// markers with the tractions of the last window) and reports metrics: max_displacement,
-// broken_bonds, force_x/y/z (Σ t A of the last window), markers, substeps_total, t_final.
+// iterations (SolidSolver::save_state, solver.hpp). Checkpoint / Restore use the solid's own
+// checkpoint file (DIR/<name>.bin). Stop writes particles (HDF5/XDMF) and
+// OUT/<name>/interface_r<rank>.csv (the markers with the tractions of the last window) and reports
+// metrics: max_displacement, broken_bonds, force_x/y/z (Σ t A of the last window), impulse_x/y/z
+// (Σ over windows of that force times the window), momentum_x/y/z (Σ ρ V v: equal to the impulse
+// for a free solid at rest initially), markers, markers_loaded, substeps_total, t_final.
 namespace fsi::solid {
 
 // True when argv names a readable scene with a [coupling] section (fsi-solid then joins a
