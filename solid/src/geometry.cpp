@@ -52,12 +52,18 @@ void Shape::bounds(Vec3& lo, Vec3& hi) const {
         hi[d] = center[d] + radius;
       }
       return;
-    case Kind::Cylinder:
+    case Kind::Cylinder: {
+      // Exact box of the end disks: extent r √(1 − n_d²) along d (n = unit axis).
+      const Vec3 a = sub(p1, p0);
+      const double len = std::sqrt(dot(a, a));
       for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(p0[d], p1[d]) - radius;
-        hi[d] = std::max(p0[d], p1[d]) + radius;
+        const double nd = a[d] / len;
+        const double e = radius * std::sqrt(std::max(0.0, 1.0 - nd * nd));
+        lo[d] = std::min(p0[d], p1[d]) - e;
+        hi[d] = std::max(p0[d], p1[d]) + e;
       }
       return;
+    }
   }
 }
 

@@ -2,10 +2,12 @@ add_executable(test_solid_unit mpi_gtest_main.cpp test_lattice.cpp test_material
 target_link_libraries(test_solid_unit PRIVATE fsi_solid GTest::gtest)
 set(solid_mpi_env OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo OMPI_ALLOW_RUN_AS_ROOT=1
     OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
-add_test(NAME solid_unit COMMAND test_solid_unit WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# Separate working folders: the checkpoint test writes a file, and ctest -j may run both at once.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/np1 ${CMAKE_CURRENT_BINARY_DIR}/np2)
+add_test(NAME solid_unit COMMAND test_solid_unit WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/np1)
 set_tests_properties(solid_unit PROPERTIES LABELS "unit" TIMEOUT 120 ENVIRONMENT "${solid_mpi_env}")
 add_test(NAME solid_unit_np2 COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:test_solid_unit>
-         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/np2)
 set_tests_properties(solid_unit_np2 PROPERTIES LABELS "unit" TIMEOUT 180 ENVIRONMENT "${solid_mpi_env}")
 
 # fsi-solid command line: --check accepts a valid scene and rejects an unknown key; a short

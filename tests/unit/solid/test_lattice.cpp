@@ -79,3 +79,25 @@ TEST(SolidBonds, SymmetricSortedAndCompact) {
     }
   }
 }
+
+TEST(SolidLattice, CylinderAndUnion) {
+  // Cylinder of radius 2.5 mm along z through (5, 5) mm, 4 mm long, on a 1 mm lattice: the
+  // cell centres within 2.5 mm of the axis in one layer (hand count: 21), times 4 layers.
+  Geometry g;
+  Shape cyl;
+  cyl.kind = Shape::Kind::Cylinder;
+  cyl.p0 = {0.005, 0.005, 0.0};
+  cyl.p1 = {0.005, 0.005, 0.004};
+  cyl.radius = 0.0025;
+  g.ops.push_back({cyl, false});
+  const Lattice a = make_lattice(g, 1e-3, 3, true);
+  // Cell centres at 3..7 mm in x and y: offsets (−2..2)² mm from the axis, minus the 4 corners.
+  const std::size_t layer = 21;
+  EXPECT_EQ(a.size(), 4 * layer);
+  // Union with a disjoint box adds its 2 x 2 x 4 particles.
+  Shape box;
+  box.min = {0.0199, 0.0025, 0.0};  // centres x 20, 21 and y 3, 4 mm (lattice aligned to the union box)
+  box.max = {0.0219, 0.0045, 0.004};
+  g.ops.push_back({box, false});
+  EXPECT_EQ(make_lattice(g, 1e-3, 3, true).size(), a.size() + 16u);
+}
