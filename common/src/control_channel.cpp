@@ -39,13 +39,21 @@ std::string printable(const std::string& id) {
 }  // namespace
 
 std::string default_endpoint(const std::filesystem::path& run_dir) {
-  const std::string path = std::filesystem::absolute(run_dir / "control.sock").string();
-  if (path.size() > 100)
-    throw UserError("control socket path '" + path + "' is too long for a Unix socket (" +
-                    std::to_string(path.size()) +
-                    " > 100 characters): use a shorter run directory or a tcp://127.0.0.1:PORT "
-                    "endpoint");
-  return "ipc://" + path;
+  return "ipc://" + std::filesystem::absolute(run_dir / "control.sock").string();
+}
+
+std::string socket_address(const std::string& endpoint) {
+  static constexpr std::size_t kMaxPath = 100;  // sun_path holds 108 bytes
+  const std::string prefix = "ipc://";
+  if (endpoint.rfind(prefix, 0) != 0 || endpoint.size() - prefix.size() <= kMaxPath ||
+      endpoint.compare(prefix.size(), 1, "@") == 0)
+    return endpoint;
+  // FNV-1a 64 of the path: the same name on both sides, whatever the build.
+  std::uint64_t hash = 1469598103934665603ull;
+  for (unsigned char c : endpoint.substr(prefix.size())) hash = (hash ^ c) * 1099511628211ull;
+  char name[32];
+  std::snprintf(name, sizeof name, "@fsi-%016llx", static_cast<unsigned long long>(hash));
+  return prefix + name;
 }
 
 void require_local_endpoint(const std::string& endpoint) {
@@ -343,12 +351,14 @@ ControlChannel ControlChannel::bind(const std::string& endpoint, const ChannelOp
   impl->socket = zmq::socket_t(impl->context, zmq::socket_type::router);
   impl->socket.set(zmq::sockopt::router_mandatory, 1);
   try {
-    impl->socket.bind(endpoint);
+    impl->socket.bind(socket_address(endpoint));
   } catch (const zmq::error_t& e) {
     throw UserError("cannot bind the control endpoint '" + endpoint + "': " + e.what() +
                     " (is another coupler running with the same run directory or port?)");
   }
-  impl->endpoint = impl->socket.get(zmq::sockopt::last_endpoint);
+  // The endpoint as given (what participants are told), with a "*" port resolved.
+  impl->endpoint = endpoint.rfind("ipc://", 0) == 0 ? endpoint
+                                                    : impl->socket.get(zmq::sockopt::last_endpoint);
   impl->start();
   return ControlChannel(std::move(impl));
 }
@@ -360,7 +370,7 @@ ControlChannel ControlChannel::connect(const std::string& endpoint, const Channe
   impl->endpoint = endpoint;
   impl->socket = zmq::socket_t(impl->context, zmq::socket_type::dealer);
   try {
-    impl->socket.connect(endpoint);
+    impl->socket.connect(socket_address(endpoint));
   } catch (const zmq::error_t& e) {
     throw UserError("cannot connect to the control endpoint '" + endpoint + "': " + e.what());
   }

@@ -41,8 +41,12 @@ struct Received {
   std::string problem;
 };
 
-// "ipc://<run_dir>/control.sock" (throws UserError if the path is too long for a Unix socket).
+// "ipc://<run_dir>/control.sock".
 std::string default_endpoint(const std::filesystem::path& run_dir);
+// The address actually bound / connected for an endpoint: the endpoint itself, except an ipc
+// path too long for a Unix socket (> 100 characters), which maps to a Linux abstract socket
+// "ipc://@fsi-<64-bit hash of the path>" (both sides compute the same name).
+std::string socket_address(const std::string& endpoint);
 // Throws UserError unless the endpoint is ipc://..., tcp://127.0.0.1:..., tcp://localhost:...
 // or tcp://[::1]:... (the control plane is never exposed beyond the machine by default).
 void require_local_endpoint(const std::string& endpoint);

@@ -59,6 +59,19 @@ TEST(ControlChannel, RoundTripWithSequenceAndToken) {
   EXPECT_FALSE(participant.receive(fsi::kCoupler, 100ms));
 }
 
+TEST(ControlChannel, LongIpcPathsStillConnect) {
+  const std::string ep = "ipc:///tmp/" + std::string(150, 'd') + std::to_string(::getpid());
+  auto coupler = fsi::ControlChannel::bind(ep, options(2.0));
+  EXPECT_EQ(coupler.endpoint(), ep);
+  auto participant = fsi::ControlChannel::connect(ep, options(2.0));
+  fsi::v1::Envelope h;
+  h.mutable_hello()->set_name("solid");
+  participant.send(fsi::kCoupler, h);
+  auto r = coupler.receive("", 2000ms);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->envelope.hello().name(), "solid");
+}
+
 TEST(ControlChannel, SilentPeerIsDeclaredDeadAfterTheTimeout) {
   // A raw DEALER says Hello and then stays connected but silent (a hung process): no
   // heartbeats, so after peer_timeout_s the coupler's wait throws.

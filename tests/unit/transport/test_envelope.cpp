@@ -52,7 +52,12 @@ TEST(Endpoint, OnlyLocalEndpointsAreAccepted) {
   EXPECT_THROW(fsi::require_local_endpoint("tcp://*:5555"), fsi::UserError);
   EXPECT_THROW(fsi::require_local_endpoint("tcp://192.168.1.2:5555"), fsi::UserError);
   EXPECT_EQ(fsi::default_endpoint("/tmp/run"), "ipc:///tmp/run/control.sock");
-  EXPECT_THROW(fsi::default_endpoint("/tmp/" + std::string(120, 'x')), fsi::UserError);
+  // Paths too long for a Unix socket map to one abstract socket name, the same every time.
+  const std::string long_ep = fsi::default_endpoint("/tmp/" + std::string(120, 'x'));
+  EXPECT_EQ(fsi::socket_address(long_ep).rfind("ipc://@fsi-", 0), 0u);
+  EXPECT_EQ(fsi::socket_address(long_ep), fsi::socket_address(long_ep));
+  EXPECT_NE(fsi::socket_address(long_ep), fsi::socket_address(long_ep + "2"));
+  EXPECT_EQ(fsi::socket_address("ipc:///tmp/run/control.sock"), "ipc:///tmp/run/control.sock");
 }
 
 TEST(Messages, AdvanceAndDoneRoundTrip) {
