@@ -11,6 +11,7 @@
 #include "fluid/checkpoint.hpp"
 #include "fluid/coupled_traction.hpp"
 #include "fluid/driver.hpp"
+#include "fluid/field_output.hpp"
 #include "fluid/run_config.hpp"
 #include "fsi/bootstrap.hpp"
 #include "fsi/config.hpp"
@@ -26,8 +27,8 @@ namespace fs = std::filesystem;
 
 class CoupledFluid {
  public:
-  CoupledFluid(FluidDriver& driver, fsi::Participant& link, std::string name)
-      : driver_(driver), link_(link), name_(std::move(name)),
+  CoupledFluid(FluidDriver& driver, fsi::Participant& link, std::string name, fs::path out_dir)
+      : driver_(driver), link_(link), name_(std::move(name)), out_dir_(std::move(out_dir)),
         sampler_(driver.grid(), driver.config().settings,
                  {driver.config().bc.periodic(0), driver.config().bc.periodic(1),
                   driver.config().bc.periodic(2)}) {}
@@ -63,6 +64,7 @@ class CoupledFluid {
           break;
         case fsi::CommandKind::Stop:
           stop_metrics(report);
+          final_fields();
           link_.done(report);
           return 0;
       }
@@ -156,9 +158,18 @@ class CoupledFluid {
     report.metrics["step_seconds"] = driver_.step_seconds();
   }
 
+  // output.fields_every = 0 means "only at the end", as in a standalone run (the driver writes the
+  // periodic snapshots itself).
+  void final_fields() {
+    if (driver_.config().fields_every > 0 || out_dir_.empty()) return;
+    FieldOutput fields(driver_.grid(), driver_.comm(), out_dir_);
+    fields.write(driver_.state());
+  }
+
   FluidDriver& driver_;
   fsi::Participant& link_;
   std::string name_;
+  fs::path out_dir_;
   TractionSampler sampler_;
   FluidState saved_;
   fsi::InterfaceData markers_, out_;
@@ -210,7 +221,7 @@ int coupled_main(const fsi::ProgramArgs& args) {
     const fs::path out = fs::path(args.out_dir) / name;
     FluidDriver driver(config, link.comm(), out);
     driver.prepare();
-    CoupledFluid fluid(driver, link, name);
+    CoupledFluid fluid(driver, link, name, out);
     const int code = fluid.serve();
     if (link.rank() == 0 && code == 0)
       std::cout << "fsi-fluid: " << driver.state().step << " steps to t = " << driver.state().time << " s, "

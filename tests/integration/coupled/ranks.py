@@ -2,7 +2,10 @@
 """The coupled exchange does not depend on the rank counts: the fluid on 1, 2 (default) and 4
 (2 x 2 pencils) ranks and the solid on 1 and 2 ranks give the same tractions at every marker id
 to round-off (the fluid's Poisson solves differ in summation order only), and the same number
-of markers, each evaluated by exactly one fluid rank (fluid.force = solid.force)."""
+of markers, each evaluated by exactly one fluid rank (fluid.force = solid.force). With adaptive
+windows the coupler follows the fluid's suggested (stable) step."""
+import csv
+import math
 import os
 import re
 import sys
@@ -38,4 +41,16 @@ for name, (nf, ns) in layouts.items():
 for name in ("f2_s1", "f4_s2"):
     rep.check(f"{name}_vs_f1_s1_traction", interface_csv.max_traction_difference(rows["f1_s1"], rows[name]), 1e-12,
               0, "at_most")
+
+# Adaptive windows: after the first window, each window is the fluid's suggested step, its CFL
+# limit 0.9·√3Δ/max(|u|+|v|+|w|) with max|u| ≈ U_max = G h²/(8μ) = 1.5 m/s (within 1 %).
+rc, text, m, out, secs = r.run(scene, "adaptive", ["coupling.adaptive_window=true", "coupling.window=0.2"])
+rep.check("adaptive_exit_code", rc, 0, 0, "equal")
+with open(os.path.join(out, "history.csv")) as f:
+    hist = list(csv.DictReader(f))
+expected = 0.9 * 3 ** 0.5 * (1.0 / 16) / 1.5
+rep.check("adaptive_windows", len(hist), 1 + math.ceil((0.5 - 0.2) / expected), 1, "abs")
+rep.check("adaptive_suggested_dt", float(hist[0]["suggested_dt_first"]), expected, 0.01, "rel")
+rep.check("adaptive_window_follows", max(abs(float(b["dt"]) - float(a_["suggested_dt_first"]))
+                                         for a_, b in zip(hist[1:-2], hist[2:-1])), 1e-15, 0, "at_most")
 rep.finish()

@@ -32,6 +32,7 @@ for scheme in ("serial-explicit", "serial-implicit"):
     rep.check(f"{tag}_markers", len(b_rows), len(a_rows), 0, "equal")
     rep.check(f"{tag}_bitwise_tractions", interface_csv.max_traction_difference(a_rows, b_rows), 0.0, 0, "equal")
     fv, rv = (full or {}).get("values", {}), (rest or {}).get("values", {})
-    for key in ("solid.force_x", "fluid.force_x", "fluid.kinetic_energy", "fluid.t_final", "solid.t_final"):
+    for key in ("solid.force_x", "fluid.force_x", "fluid.kinetic_energy", "fluid.t_final", "solid.t_final",
+                "solid.impulse_x", "solid.momentum_x"):
         rep.check(f"{tag}_bitwise_{key}", rv.get(key, float("nan")), fv.get(key, float("inf")), 0, "equal")
 rep.finish()
