@@ -54,8 +54,8 @@ TEST(ControlChannel, RoundTripWithSequenceAndToken) {
   EXPECT_EQ(back->problem, "");
   EXPECT_EQ(back->envelope.stop().reason(), "done");
   // Heartbeats (every 0.1 s) keep both sides alive without being delivered.
-  std::this_thread::sleep_for(500ms);
-  EXPECT_LT(coupler.silence_s(r->peer), 0.4);
+  std::this_thread::sleep_for(1500ms);  // without heartbeats: silence >= 1.5 s
+  EXPECT_LT(coupler.silence_s(r->peer), 1.0);
   EXPECT_FALSE(participant.receive(fsi::kCoupler, 100ms));
 }
 
