@@ -28,7 +28,10 @@ namespace fs = std::filesystem;
 class CoupledFluid {
  public:
   CoupledFluid(FluidDriver& driver, fsi::Participant& link, std::string name, fs::path out_dir)
-      : driver_(driver), link_(link), name_(std::move(name)), out_dir_(std::move(out_dir)),
+      : driver_(driver),
+        link_(link),
+        name_(std::move(name)),
+        out_dir_(std::move(out_dir)),
         sampler_(driver.grid(), driver.config().settings,
                  {driver.config().bc.periodic(0), driver.config().bc.periodic(1),
                   driver.config().bc.periodic(2)}) {}
@@ -80,13 +83,16 @@ class CoupledFluid {
     const double span = a.t1 - a.t0;
     if (std::abs(s.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)) + 1e-12 * span)
       throw fsi::UserError("the fluid is at t = " + std::to_string(s.time) + " s but window " +
-                           std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) + " s");
+                           std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) +
+                           " s");
     // The step count is fixed at iteration 0, so every implicit iteration repeats the same steps.
     if (a.window != plan_window_ || a.iteration == 0) {
       double limit = driver_.next_dt();
       if (!(limit > 0.0)) limit = span;
       if (a.max_dt > 0.0) limit = std::min(limit, a.max_dt);
-      plan_steps_ = span > 0.0 ? std::max<std::int64_t>(1, std::int64_t(std::ceil(span / limit * (1.0 - 1e-12)))) : 0;
+      plan_steps_ = span > 0.0 ? std::max<std::int64_t>(
+                                     1, std::int64_t(std::ceil(span / limit * (1.0 - 1e-12))))
+                               : 0;
       plan_window_ = a.window;
     }
     const double h = plan_steps_ > 0 ? span / double(plan_steps_) : 0.0;
@@ -122,7 +128,8 @@ class CoupledFluid {
     const int ti = out_.field_index("traction");
     for (std::size_t f = 0; f < out_.fields().size(); ++f)
       if (int(f) != ti)
-        throw fsi::UserError("fsi-fluid sends only \"traction:3\", not \"" + out_.fields()[f].name + "\"");
+        throw fsi::UserError("fsi-fluid sends only \"traction:3\", not \"" + out_.fields()[f].name +
+                             "\"");
     if (ti >= 0 && out_.fields()[std::size_t(ti)].components != 3)
       throw fsi::UserError("fsi-fluid sends traction with 3 components (\"traction:3\")");
     force_ = {0.0, 0.0, 0.0};
@@ -130,7 +137,8 @@ class CoupledFluid {
     for (std::size_t h = 0; h < n; ++h) {
       const std::array<double, 3> x{pos[3 * h], pos[3 * h + 1], pos[3 * h + 2]};
       if (!sampler_.owns(x)) continue;
-      const auto t = sampler_.traction(driver_.state(), x, {nrm[3 * h], nrm[3 * h + 1], nrm[3 * h + 2]});
+      const auto t =
+          sampler_.traction(driver_.state(), x, {nrm[3 * h], nrm[3 * h + 1], nrm[3 * h + 2]});
       out_.ids()[k] = markers_.ids()[h];
       if (ti >= 0) {
         auto tr = out_.field(std::size_t(ti));
@@ -216,16 +224,17 @@ int coupled_main(const fsi::ProgramArgs& args) {
   try {
     auto link = fsi::Participant::bootstrap(opt);
     if (!link.coupled())
-      throw fsi::UserError("the scene has [coupling]: fsi-fluid joins a coupled run started by ./fsi run "
-                           "(no coupler found)");
+      throw fsi::UserError(
+          "the scene has [coupling]: fsi-fluid joins a coupled run started by ./fsi run "
+          "(no coupler found)");
     const fs::path out = fs::path(args.out_dir) / name;
     FluidDriver driver(config, link.comm(), out);
     driver.prepare();
     CoupledFluid fluid(driver, link, name, out);
     const int code = fluid.serve();
     if (link.rank() == 0 && code == 0)
-      std::cout << "fsi-fluid: " << driver.state().step << " steps to t = " << driver.state().time << " s, "
-                << driver.step_seconds() << " s in steps" << std::endl;
+      std::cout << "fsi-fluid: " << driver.state().step << " steps to t = " << driver.state().time
+                << " s, " << driver.step_seconds() << " s in steps" << std::endl;
     return code;
   } catch (const fsi::PeerFailure& e) {
     fsi::exit_without_finalize("fsi-fluid " + name + ": peer failure: " + e.what(), 4);

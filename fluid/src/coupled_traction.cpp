@@ -69,9 +69,12 @@ bool TractionSampler::owns(const std::array<double, 3>& x) const {
 
 double TractionSampler::mean_gradient(const FluidState& s) const {
   switch (settings_.forcing) {
-    case Forcing::PressureGradient: return -settings_.pressure_gradient;
-    case Forcing::FlowRate: return s.mean_dpdx;
-    case Forcing::None: break;
+    case Forcing::PressureGradient:
+      return -settings_.pressure_gradient;
+    case Forcing::FlowRate:
+      return s.mean_dpdx;
+    case Forcing::None:
+      break;
   }
   return 0.0;
 }
@@ -86,8 +89,8 @@ double TractionSampler::pressure(const FluidState& s, const std::array<double, 3
   return p + mean_gradient(s) * x[settings_.flow_dir];
 }
 
-std::array<std::array<double, 3>, 3> TractionSampler::gradient(const FluidState& s,
-                                                               const std::array<double, 3>& x) const {
+std::array<std::array<double, 3>, 3> TractionSampler::gradient(
+    const FluidState& s, const std::array<double, 3>& x) const {
   const auto w = wrap(x);
   const auto& n = grid_.n_local;
   const double h = grid_.spacing;

@@ -3,10 +3,10 @@
 #include <mpi.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -35,7 +35,11 @@ namespace fs = std::filesystem;
 class CoupledSolid {
  public:
   CoupledSolid(SolidSolver& solver, fsi::Participant& link, std::string name, fs::path out)
-      : solver_(solver), m_(solver.model()), link_(link), name_(std::move(name)), out_(std::move(out)),
+      : solver_(solver),
+        m_(solver.model()),
+        link_(link),
+        name_(std::move(name)),
+        out_(std::move(out)),
         dt_own_(m_.dt) {
     solver_.markers();
   }
@@ -92,7 +96,8 @@ class CoupledSolid {
     link_.receive(loads_);
     if (std::abs(m_.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)))
       throw fsi::UserError("the solid is at t = " + std::to_string(m_.time) + " s but window " +
-                           std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) + " s");
+                           std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) +
+                           " s");
     m_.time = a.t0;
     apply_loads();
     m_.dt = a.max_dt > 0.0 ? std::min(dt_own_, a.max_dt) : dt_own_;
@@ -137,7 +142,8 @@ class CoupledSolid {
         tx_[k] = t[3 * p];
         ty_[k] = t[3 * p + 1];
         tz_[k] = t[3 * p + 2];
-        for (int c = 0; c < 3; ++c) force_[std::size_t(c)] += t[3 * p + std::size_t(c)] * mk.area[k];
+        for (int c = 0; c < 3; ++c)
+          force_[std::size_t(c)] += t[3 * p + std::size_t(c)] * mk.area[k];
         ++loaded_;
       }
     }
@@ -165,8 +171,8 @@ class CoupledSolid {
         std::copy(mk.area.begin(), mk.area.end(), v.begin());
         continue;
       } else {
-        throw fsi::UserError("fsi-solid sends position:3, velocity:3, normal:3 and area:1, not \"" + spec.name +
-                             ":" + std::to_string(spec.components) + "\"");
+        throw fsi::UserError("fsi-solid sends position:3, velocity:3, normal:3 and area:1, not \"" +
+                             spec.name + ":" + std::to_string(spec.components) + "\"");
       }
       for (std::size_t k = 0; k < n; ++k)
         for (int c = 0; c < 3; ++c) v[3 * k + std::size_t(c)] = (*src[c])[k];
@@ -248,8 +254,8 @@ class CoupledSolid {
     f.precision(17);
     f << "id,x,y,z,nx,ny,nz,area,tx,ty,tz\n";
     for (std::size_t k = 0; k < mk.size(); ++k) {
-      f << mk.id[k] << "," << mk.x[k] << "," << mk.y[k] << "," << mk.z[k] << ","
-        << mk.nx[k] << "," << mk.ny[k] << "," << mk.nz[k] << "," << mk.area[k];
+      f << mk.id[k] << "," << mk.x[k] << "," << mk.y[k] << "," << mk.z[k] << "," << mk.nx[k] << ","
+        << mk.ny[k] << "," << mk.nz[k] << "," << mk.area[k];
       for (int c = 0; c < 3; ++c) f << "," << traction_[3 * k + std::size_t(c)];
       f << "\n";
     }
@@ -261,14 +267,14 @@ class CoupledSolid {
   fsi::Participant& link_;
   std::string name_;
   fs::path out_;
-  double dt_own_;  // s, the model's own step (stable limit × safety, or the scene's)
+  double dt_own_;             // s, the model's own step (stable limit × safety, or the scene's)
   SolidSolver::State saved_;  // state at the start of an implicit window
   std::uint64_t loads_epoch_ = 0;  // marker-set epoch the stored tractions belong to
   fsi::InterfaceData loads_, out_part_;
   fsi::IdIndex index_;
-  std::vector<double> tx_, ty_, tz_;     // Pa, traction per marker of this window
-  std::vector<double> traction_;         // Pa, last received traction per marker (3 per marker)
-  std::array<double, 3> force_{};        // N, Σ t A over the owned markers of the last window
+  std::vector<double> tx_, ty_, tz_;  // Pa, traction per marker of this window
+  std::vector<double> traction_;      // Pa, last received traction per marker (3 per marker)
+  std::array<double, 3> force_{};     // N, Σ t A over the owned markers of the last window
   std::array<double, 3> impulse_{}, impulse_saved_{};  // N s, Σ over windows of force_ (t1 − t0)
   std::size_t loaded_ = 0;
   long substeps_total_ = 0;
@@ -297,13 +303,14 @@ int serve(const fsi::ProgramArgs& args) {
   try {
     auto link = fsi::Participant::bootstrap(opt);
     if (!link.coupled())
-      throw fsi::UserError("the scene has [coupling]: fsi-solid joins a coupled run started by ./fsi run "
-                           "(no coupler found)");
+      throw fsi::UserError(
+          "the scene has [coupling]: fsi-solid joins a coupled run started by ./fsi run "
+          "(no coupler found)");
     SolidSolver solver(params, link.comm());
     CoupledSolid solid(solver, link, name, fs::path(args.out_dir) / name);
     if (link.rank() == 0)
-      std::cout << "fsi-solid: coupled, " << solver.model().lattice.size() << " particles, dt = " << solver.dt()
-                << " s" << std::endl;
+      std::cout << "fsi-solid: coupled, " << solver.model().lattice.size()
+                << " particles, dt = " << solver.dt() << " s" << std::endl;
     return solid.serve();
   } catch (const fsi::PeerFailure& e) {
     fsi::exit_without_finalize("fsi-solid " + name + ": peer failure: " + e.what(), 4);

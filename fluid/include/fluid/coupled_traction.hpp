@@ -23,7 +23,8 @@ namespace fsi::fluid {
 
 class TractionSampler {
  public:
-  TractionSampler(const Grid& grid, const FluidSettings& settings, const std::array<bool, 3>& periodic);
+  TractionSampler(const Grid& grid, const FluidSettings& settings,
+                  const std::array<bool, 3>& periodic);
 
   // True when X lies in this rank's block (periodic coordinates wrapped into the domain, points
   // beyond a non-periodic domain face belong to the block at that face): exactly one rank owns
@@ -34,7 +35,8 @@ class TractionSampler {
                                  const std::array<double, 3>& n) const;
   // Interpolated physical pressure and gradient tensor g[c][d] = ∂u_c/∂x_d at X.
   double pressure(const FluidState& s, const std::array<double, 3>& x) const;
-  std::array<std::array<double, 3>, 3> gradient(const FluidState& s, const std::array<double, 3>& x) const;
+  std::array<std::array<double, 3>, 3> gradient(const FluidState& s,
+                                                const std::array<double, 3>& x) const;
 
  private:
   std::array<double, 3> wrap(const std::array<double, 3>& x) const;

@@ -29,12 +29,14 @@ using V3 = std::array<double, 3>;
 struct Manufactured {
   double B[3][3] = {{0.3, -1.1, 0.4}, {0.7, 0.2, -0.5}, {-0.6, 0.9, 0.1}};
   double Q[3][3] = {{0.5, -0.8, 0.3}, {-0.4, 0.6, 0.2}, {0.1, -0.3, 0.7}};
-  double C[3][3] = {{0.2, -0.7, 0.5}, {0.4, 0.3, -0.9}, {-0.2, 0.8, 0.6}};  // pairs (0,1) (0,2) (1,2)
+  double C[3][3] = {
+      {0.2, -0.7, 0.5}, {0.4, 0.3, -0.9}, {-0.2, 0.8, 0.6}};  // pairs (0,1) (0,2) (1,2)
   double R[3] = {0.9, -0.4, 0.3};
   double p0 = 0.25, g[3] = {-0.6, 0.35, 0.8}, h = 0.45;
 
   double u(int c, const V3& x) const {
-    double v = R[c] * x[0] * x[1] * x[2] + C[c][0] * x[0] * x[1] + C[c][1] * x[0] * x[2] + C[c][2] * x[1] * x[2];
+    double v = R[c] * x[0] * x[1] * x[2] + C[c][0] * x[0] * x[1] + C[c][1] * x[0] * x[2] +
+               C[c][2] * x[1] * x[2];
     for (int d = 0; d < 3; ++d) v += B[c][d] * x[d] + Q[c][d] * x[d] * x[d];
     return v;
   }
@@ -45,7 +47,9 @@ struct Manufactured {
     if (d == 2) v += C[c][1] * x[0] + C[c][2] * x[1] + R[c] * x[0] * x[1];
     return v;
   }
-  double p(const V3& x) const { return p0 + g[0] * x[0] + g[1] * x[1] + g[2] * x[2] + h * x[0] * x[1]; }
+  double p(const V3& x) const {
+    return p0 + g[0] * x[0] + g[1] * x[1] + g[2] * x[2] + h * x[0] * x[1];
+  }
 };
 
 // Returns true when every check passed (on all ranks).
@@ -131,13 +135,14 @@ bool run(const std::filesystem::path& out) {
     using K = fsi::Check::Kind;
     m.add({"traction_error_rel", g_err / g_tmax, 1e-12, 0.0, K::AtMost});
     m.add({"points_owned_once", double(g_owned), double(npoints), 0.0, K::AbsDiff});
-    m.add({"points_owned_once_periodic", double(g_owned_periodic), double(npoints), 0.0, K::AbsDiff});
+    m.add(
+        {"points_owned_once_periodic", double(g_owned_periodic), double(npoints), 0.0, K::AbsDiff});
     m.value("ranks", size);
     m.value("traction_max", g_tmax);
     m.write(out / "metrics.json", MPI_Wtime() - wall0);
     for (const auto& c : m.checks())
-      std::printf("%s: %s value %.6g reference %.6g\n", c.passed() ? "passed" : "FAILED", c.name.c_str(), c.value,
-                  c.reference);
+      std::printf("%s: %s value %.6g reference %.6g\n", c.passed() ? "passed" : "FAILED",
+                  c.name.c_str(), c.value, c.reference);
     passed = m.passed();
   }
   int ok = passed ? 1 : 0;
