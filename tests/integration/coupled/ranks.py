@@ -3,7 +3,8 @@
 (2 x 2 pencils) ranks and the solid on 1 and 2 ranks give the same tractions at every marker id
 to round-off (the fluid's Poisson solves differ in summation order only), and the same number
 of markers, each evaluated by exactly one fluid rank (fluid.force = solid.force). With adaptive
-windows the coupler follows the fluid's suggested (stable) step."""
+windows the coupler follows the fluid's suggested (stable) step; with sub-cycling both programs
+take exactly the steps the coupler's max_dt asks for."""
 import csv
 import math
 import os
@@ -53,4 +54,14 @@ rep.check("adaptive_windows", len(hist), 1 + math.ceil((0.5 - 0.2) / expected), 
 rep.check("adaptive_suggested_dt", float(hist[0]["suggested_dt_first"]), expected, 0.01, "rel")
 rep.check("adaptive_window_follows", max(abs(float(b["dt"]) - float(a_["suggested_dt_first"]))
                                          for a_, b in zip(hist[1:-2], hist[2:-1])), 1e-15, 0, "at_most")
+
+# Sub-cycling: substeps_first/second = k make the coupler send max_dt = window/k; both programs
+# then take exactly k equal steps per window (their own stable steps are larger).
+rc, text, m, out, secs = r.run(scene, "substeps", ["coupling.substeps_first=3", "coupling.substeps_second=100",
+                                                   "run.end_time=0.2"])
+rep.check("substeps_exit_code", rc, 0, 0, "equal")
+sv = (m or {}).get("values", {})
+rep.check("substeps_fluid", sv.get("coupler.substeps_fluid", -1), 4 * 3, 0, "equal")
+rep.check("substeps_solid", sv.get("coupler.substeps_solid", -1), 4 * 100, 0, "equal")
+rep.check("substeps_fluid_steps_total", sv.get("fluid.steps_total", -1), 4 * 3, 0, "equal")
 rep.finish()
