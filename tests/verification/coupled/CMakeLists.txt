@@ -21,3 +21,10 @@ if(TARGET fsi_fluid)
       ENVIRONMENT "OMPI_MCA_btl_tcp_if_include=lo;OMPI_MCA_oob_tcp_if_include=lo;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   endforeach()
 endif()
+
+# Bigger grids: label "slow" (not in the default run).
+add_test(NAME verification_coupled_poiseuille_block_refinement
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille_block_refinement.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/poiseuille_block_refinement)
+set_tests_properties(verification_coupled_poiseuille_block_refinement PROPERTIES LABELS "verification;slow"
+  TIMEOUT 1800 RUN_SERIAL TRUE)
