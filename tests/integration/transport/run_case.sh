@@ -13,11 +13,18 @@ EP=ipc://$DIR/control.sock
 TOKEN=tok-$$
 SERVER_PID=
 cleanup() {
+  # Our own children only, by pid: leftover launches (after a failure or a ctest timeout),
+  # then ompi-server.
+  local f
+  for f in "$DIR"/*.pid; do
+    [ -f "$f" ] && [ ! -f "${f%.pid}.end" ] && kill "$(cat "$f")" 2>/dev/null
+  done
   [ -n "$SERVER_PID" ] && kill "$SERVER_PID" 2>/dev/null
   wait 2>/dev/null
   [ -n "${KEEP:-}" ] || rm -rf "$DIR"
 }
 trap cleanup EXIT
+trap 'exit 1' INT TERM
 fail() { echo "FAIL ($CASE): $*"; for f in "$DIR"/*.out; do [ -f "$f" ] && { echo "--- $f"; cat "$f"; }; done; exit 1; }
 now() { date +%s.%N; }
 # seconds between two `now` stamps, as an integer-compared float check: lt A B LIMIT
@@ -40,7 +47,13 @@ MS() { echo "$MPIRUN --oversubscribe --ompi-server file:$DIR/uri"; }
 # Runs a separately launched program in the background; records its exit status and end time.
 bg_run() {  # name command...
   local name=$1; shift
-  ( "$@" > "$DIR/$name.out" 2>&1; echo $? > "$DIR/$name.rc"; now > "$DIR/$name.end" ) &
+  (
+    "$@" > "$DIR/$name.out" 2>&1 &
+    echo $! > "$DIR/$name.pid"
+    wait $!
+    echo $? > "$DIR/$name.rc"
+    now > "$DIR/$name.end"
+  ) &
 }
 wait_for() {  # name timeout_s
   for _ in $(seq $(( $2 * 10 ))); do [ -f "$DIR/$1.end" ] && return 0; sleep 0.1; done
@@ -101,12 +114,12 @@ case "$CASE" in
     bg_run coupler $(MS) -np 1 $COUPLER --fsi-endpoint=$EP --windows=100000 --fsi-peer-timeout=4
     bg_run a $(MS) -np 1 $ECHO --fsi-endpoint=$EP --fsi-token=$TOKEN --fsi-name=a
     bg_run b $(MS) -np 2 $ECHO --fsi-endpoint=$EP --fsi-token=$TOKEN --fsi-name=b \
-      --hang-at-window=3 --pid-file="$DIR/hung.pid"
-    for _ in $(seq 300); do [ -s "$DIR/hung.pid" ] && break; sleep 0.1; done
-    [ -s "$DIR/hung.pid" ] || fail "b did not hang"
+      --hang-at-window=3 --pid-file="$DIR/hung.id"
+    for _ in $(seq 300); do [ -s "$DIR/hung.id" ] && break; sleep 0.1; done
+    [ -s "$DIR/hung.id" ] || fail "b did not hang"
     t_hang=$(now)
     wait_for coupler 15; wait_for a 15
-    kill -KILL "$(cat "$DIR/hung.pid")" 2>/dev/null
+    kill -KILL "$(cat "$DIR/hung.id")" 2>/dev/null
     wait_for b 15
     [ "$(rc coupler)" != 0 ] || fail "coupler exited 0 after a participant hung"
     within "$t_hang" "$(endt coupler)" 10 || fail "coupler took more than 10 s to notice"
