@@ -133,9 +133,19 @@ class CoupledSolid {
       const auto t = loads_.field("traction");
       if (loads_.fields()[std::size_t(loads_.field_index("traction"))].components != 3)
         throw fsi::UserError("fsi-solid expects \"traction:3\" from its partner");
-      index_.rebuild(loads_.ids());
+      // Where each marker's entry sits in the incoming set: looked up again only when the
+      // incoming ids or the marker set changed (no hashing, no allocation in steady windows).
+      const auto ids = loads_.ids();
+      if (mk.epoch != lookup_epoch_ ||
+          !std::equal(ids.begin(), ids.end(), lookup_ids_.begin(), lookup_ids_.end())) {
+        index_.rebuild(ids);
+        lookup_ids_.assign(ids.begin(), ids.end());
+        lookup_.resize(nm);
+        for (std::size_t k = 0; k < nm; ++k) lookup_[k] = index_.find(mk.id[k]);
+        lookup_epoch_ = mk.epoch;
+      }
       for (std::size_t k = 0; k < nm; ++k) {
-        const std::ptrdiff_t pos = index_.find(mk.id[k]);
+        const std::ptrdiff_t pos = lookup_[k];
         if (pos < 0) continue;
         const auto p = std::size_t(pos);
         for (int c = 0; c < 3; ++c) traction_[3 * k + std::size_t(c)] = t[3 * p + std::size_t(c)];
@@ -272,9 +282,12 @@ class CoupledSolid {
   std::uint64_t loads_epoch_ = 0;  // marker-set epoch the stored tractions belong to
   fsi::InterfaceData loads_, out_part_;
   fsi::IdIndex index_;
-  std::vector<double> tx_, ty_, tz_;  // Pa, traction per marker of this window
-  std::vector<double> traction_;      // Pa, last received traction per marker (3 per marker)
-  std::array<double, 3> force_{};     // N, Σ t A over the owned markers of the last window
+  std::vector<std::int64_t> lookup_ids_;  // incoming ids the lookup was built for
+  std::vector<std::ptrdiff_t> lookup_;    // per marker: position in the incoming set, or -1
+  std::uint64_t lookup_epoch_ = 0;        // marker-set epoch of the lookup
+  std::vector<double> tx_, ty_, tz_;      // Pa, traction per marker of this window
+  std::vector<double> traction_;          // Pa, last received traction per marker (3 per marker)
+  std::array<double, 3> force_{};         // N, Σ t A over the owned markers of the last window
   std::array<double, 3> impulse_{}, impulse_saved_{};  // N s, Σ over windows of force_ (t1 − t0)
   std::size_t loaded_ = 0;
   long substeps_total_ = 0;
