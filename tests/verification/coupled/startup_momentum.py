@@ -3,8 +3,8 @@
 coupled_startup_free_block.toml): the tractions are the solid's only external forces.
  - momentum balance: solid.momentum = solid.impulse (Σ_windows Δt Σ_h t_h A_h) to 1e-12 relative
    (the force density t A / V on each marker particle, velocity Verlet and pairwise bond forces
-   conserve momentum), for serial-explicit and serial-implicit (which repeats every window once:
-   min_iterations = 2, so the in-memory restore must reset the impulse and velocities exactly);
+   conserve momentum), for serial-explicit and serial-implicit with IQN-ILS (every window repeated
+   at least once: min_iterations = 2, so the in-memory restore must reset impulse and velocities);
  - the impulse equals the analytic one from the start-up series solution evaluated at the same
    markers and window ends within 1 % (fluid discretisation, 16 cells across, 1 step per window; measured 0.12 %).
 """
@@ -35,7 +35,10 @@ def du_dy(y, t, G, mu, nu, h, terms=400):
 
 for scheme in ("serial-explicit", "serial-implicit"):
     tag = scheme.split("-")[1]
-    rc, text, m, out, secs = r.run(scene, tag, [f"coupling.scheme=\"{scheme}\"", "coupling.convergence.min_iterations=2"])
+    sets = [f"coupling.scheme=\"{scheme}\"", "coupling.convergence.min_iterations=2"]
+    if tag == "implicit":  # IQN-ILS on the marker positions and velocities (the scene's accelerated_fields)
+        sets += ["coupling.acceleration.method=\"iqn-ils\"", "coupling.convergence.relative=1e-8"]
+    rc, text, m, out, secs = r.run(scene, tag, sets)
     if rc != 0:
         print(text[-3000:])
     rep.check(f"{tag}_exit_code", rc, 0, 0, "equal")
