@@ -98,6 +98,7 @@ def run_logged(cmds, log, env):
                 sys.stdout.buffer.write(data)
                 sys.stdout.flush()
                 logf.write(data)
+                logf.flush()
             for p in procs:
                 rc = p.poll()
                 if rc not in (None, 0) and not first_fail:

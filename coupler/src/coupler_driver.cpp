@@ -256,15 +256,17 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
       if (every > 0 && st.window % every == 0 && st.t < t_end - eps) checkpoint(st.window - 1);
     }
     if (ck.boolean("on_stop") && st.window > 0) checkpoint(st.window - 1);
-  } catch (const fsi::PeerFailure&) {
-    throw;  // a dead peer cannot be stopped; main exits without MPI_Finalize
+  } catch (const fsi::PeerFailure& e) {
+    // a dead peer cannot be stopped: tell the survivors why, main exits without MPI_Finalize
+    transport.abort_all(std::string("coupler: ") + e.what());
+    throw;
   } catch (const std::exception& e) {
-    for (PeerParticipant* p : {&first, &second}) {
-      try {
-        p->link().start_stop(std::string("coupler error: ") + e.what());
-        p->link().finish();
-      } catch (const std::exception&) {
-      }
+    // blow-up, convergence failure, bad input: stop the participants cleanly (final outputs)
+    try {
+      for (PeerParticipant* p : {&first, &second}) p->link().start_stop(std::string("coupler error: ") + e.what());
+      for (PeerParticipant* p : {&first, &second}) p->link().finish();
+    } catch (const std::exception&) {
+      transport.abort_all(std::string("coupler error: ") + e.what());
     }
     throw;
   }
