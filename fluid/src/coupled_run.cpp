@@ -80,6 +80,9 @@ class CoupledFluid {
     if (a.must_save()) saved_ = s;  // same-size vectors: a copy, no allocation
     if (a.must_restore()) s = saved_;
     link_.receive(markers_);
+    for (const auto& [key, value] : a.settings)  // schedule phases: none for the fluid yet
+      throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value +
+                           ")");
     const double span = a.t1 - a.t0;
     if (std::abs(s.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)) + 1e-12 * span)
       throw fsi::UserError("the fluid is at t = " + std::to_string(s.time) + " s but window " +

@@ -94,6 +94,7 @@ class CoupledSolid {
       impulse_ = impulse_saved_;
     }
     link_.receive(loads_);
+    apply_settings(a);
     if (std::abs(m_.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)))
       throw fsi::UserError("the solid is at t = " + std::to_string(m_.time) + " s but window " +
                            std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) +
@@ -114,6 +115,19 @@ class CoupledSolid {
     report.iteration = a.iteration;
     report.substeps = std::uint64_t(steps);
     report.suggested_dt = 0.0;  // the solid sub-cycles inside any window
+  }
+
+  // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false.
+  void apply_settings(const fsi::AdvanceCommand& a) {
+    for (const auto& [key, value] : a.settings) {
+      if (key != "breaking")
+        throw fsi::UserError("fsi-solid knows the phase setting \"breaking\" (true|false), not \"" +
+                             key + "\"");
+      if (value != "true" && value != "false")
+        throw fsi::UserError("phase setting solid.breaking must be true or false, got \"" + value +
+                             "\"");
+      solver_.set_breaking(value == "true");
+    }
   }
 
   // Tractions by id onto this rank's markers (none for a marker the fluid did not see); the

@@ -12,6 +12,7 @@
 // metrics: max_displacement, broken_bonds, force_x/y/z (Σ t A of the last window), impulse_x/y/z
 // (Σ over windows of that force times the window), momentum_x/y/z (Σ ρ V v: equal to the impulse
 // for a free solid at rest initially), markers, markers_loaded, substeps_total, t_final.
+// Schedule phases may set "breaking" = true|false (Advance.settings); other keys are an error.
 namespace fsi::solid {
 
 // True when argv names a readable scene with a [coupling] section (fsi-solid then joins a
