@@ -6,7 +6,8 @@
 // block (coupled_traction.hpp), ids preserved. Implicit windows save the state in memory at
 // iteration 0 and restore it before later ones (same step count per iteration). Checkpoint /
 // Restore use the fluid's HDF5 checkpoint (DIR/<name>.h5). Done.suggested_dt = the next stable
-// step. Schedule-phase settings: none yet (any key is an error). The coupling is one-way for now: the markers do not act on the flow (no IBM yet).
+// step. Schedule-phase settings: none yet (any key is an error). The coupling is one-way for
+// now: the markers do not act on the flow (no IBM yet).
 // Outputs go to OUT/<name>/: history.csv (a row per fluid step; implicit windows repeat theirs),
 // fields every output.fields_every steps, else once at Stop. Stop metrics: force_x/y/z (Σ t A of
 // the last window), markers, steps_total, t_final, max_divergence, kinetic_energy, flow_rate.
