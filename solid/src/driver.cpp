@@ -1,4 +1,5 @@
 #include "fsi/solid/driver.hpp"
+#include "fsi/program_args.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,39 +22,10 @@
 namespace fsi::solid {
 
 namespace {
-struct Args {
-  std::string scene;
-  std::filesystem::path out = "out";
-  std::vector<std::string> overrides;
-  bool check = false;
-};
-
-Args parse_args(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw UserError("fsi-solid: " + s + " needs a value");
-      return argv[++i];
-    };
-    if (s == "--out")
-      a.out = next();
-    else if (s == "--set")
-      a.overrides.push_back(next());
-    else if (s == "--check")
-      a.check = true;
-    else if (s == "-h" || s == "--help")
-      throw UserError("usage: fsi-solid SCENE --out DIR [--set key=value]... [--check]");
-    else if (!s.empty() && s[0] == '-')
-      throw UserError("fsi-solid: unknown option " + s);
-    else if (a.scene.empty())
-      a.scene = s;
-    else
-      throw UserError("fsi-solid: more than one scene file given");
-  }
-  if (a.scene.empty()) throw UserError("usage: fsi-solid SCENE --out DIR [--set key=value]... [--check]");
-  return a;
-}
+// The shared command line (fsi/program_args.hpp): SCENE --out DIR --set k=v --name N --check
+// --resolved FILE --restart DIR.
+using Args = ProgramArgs;
+Args parse_args(int argc, char** argv) { return parse_program_args(argc, argv); }
 
 void run(const Args& args, MPI_Comm comm) {
   int rank = 0;
@@ -64,6 +36,7 @@ void run(const Args& args, MPI_Comm comm) {
   const config::Table t = scene.table("solid");
   if (args.check) {
     SolidModel model(params, comm);  // geometry and dt checks
+    if (rank == 0 && !args.resolved_file.empty()) write_file_atomic(args.resolved_file, scene.to_toml());
     if (rank == 0)
       std::cout << "fsi-solid: scene OK: " << model.lattice.size() << " particles, dt = " << model.dt << " s\n";
     return;
@@ -72,10 +45,16 @@ void run(const Args& args, MPI_Comm comm) {
   const double out_every = t.real("output_interval");
   const double ckpt_every = t.real("checkpoint_interval");
   const long diag_every = long(t.integer("diagnostics_interval"));
-  const std::string restart = t.string("restart");
+  // --restart RUN_DIR (the launcher's) continues from RUN_DIR/checkpoint.bin; solid.restart names a file
+  std::string restart = t.string("restart");
+  if (!args.restart_dir.empty())
+    restart = std::filesystem::is_directory(args.restart_dir)
+                  ? (std::filesystem::path(args.restart_dir) / "checkpoint.bin").string()
+                  : args.restart_dir;
+  const std::filesystem::path out_dir = args.out_dir;
   if (rank == 0) {
-    std::filesystem::create_directories(args.out);
-    write_file_atomic(args.out / "scene.resolved.toml", scene.to_toml());
+    std::filesystem::create_directories(out_dir);
+    write_file_atomic(out_dir / "scene.resolved.toml", scene.to_toml());
   }
   MPI_Barrier(comm);
 
@@ -84,11 +63,11 @@ void run(const Args& args, MPI_Comm comm) {
   SolidModel model(params, comm);
   if (!restart.empty()) read_checkpoint(model, restart);
   VelocityVerlet verlet(model);
-  ParticleOutput output(model, args.out);
+  ParticleOutput output(model, out_dir);
   std::unique_ptr<CsvWriter> history;
   if (rank == 0)
     history = std::make_unique<CsvWriter>(
-        args.out / "history.csv",
+        out_dir / "history.csv",
         std::vector<std::string>{"time", "step", "kinetic", "elastic", "fracture", "broken_bonds", "max_damage",
                                  "stretch_max", "stretch_rms"});
   auto record = [&] {
@@ -118,7 +97,7 @@ void run(const Args& args, MPI_Comm comm) {
       next_out += out_every > 0.0 ? out_every : t_end;
     }
     if (model.time >= next_ckpt * (1.0 - 1e-14)) {
-      write_checkpoint(model, args.out / "checkpoint.bin");
+      write_checkpoint(model, out_dir / "checkpoint.bin");
       next_ckpt += ckpt_every;
     }
   }
