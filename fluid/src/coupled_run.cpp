@@ -17,6 +17,7 @@
 #include "fsi/config.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
+#include "fsi/join_run.hpp"
 #include "fsi/participant.hpp"
 #include "fsi/timer.hpp"
 
@@ -217,19 +218,8 @@ int coupled_main(const fsi::ProgramArgs& args) {
   int argc = 0;
   char** argv = nullptr;
   fsi::MpiSession mpi(argc, argv);
-  fsi::TransportOptions opt;
-  opt.name = name;
-  opt.role = "fluid";
-  opt.apply_environment();
-  if (!args.launch.empty()) opt.launch = fsi::parse_launch_mode(args.launch);
-  opt.peer_timeout_s = scene.table("run").real("peer_timeout");
-  opt.capabilities = {"implicit", "checkpoint", "adaptive-dt"};
   try {
-    auto link = fsi::Participant::bootstrap(opt);
-    if (!link.coupled())
-      throw fsi::UserError(
-          "the scene has [coupling]: fsi-fluid joins a coupled run started by ./fsi run "
-          "(no coupler found)");
+    auto link = fsi::join_coupled_run(args, scene, name, "fluid", {"implicit", "checkpoint", "adaptive-dt"});
     const fs::path out = fs::path(args.out_dir) / name;
     FluidDriver driver(config, link.comm(), out);
     driver.prepare();

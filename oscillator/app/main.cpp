@@ -11,6 +11,7 @@
 #include "fsi/bootstrap.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
+#include "fsi/join_run.hpp"
 #include "fsi/participant.hpp"
 #include "fsi/program_args.hpp"
 #include "fsi/timer.hpp"
@@ -150,16 +151,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     fsi::MpiSession mpi(argc, argv);
-    fsi::TransportOptions opt;
-    opt.name = args.name;
-    opt.role = "oscillator";
-    opt.apply_environment();
-    if (!args.launch.empty()) opt.launch = fsi::parse_launch_mode(args.launch);
-    opt.peer_timeout_s = scene.table("run").real("peer_timeout");
-    opt.capabilities = {"implicit", "checkpoint"};
     try {
-      auto link = fsi::Participant::bootstrap(opt);
-      if (!link.coupled()) throw fsi::UserError("fsi-oscillator only runs coupled (one mass alone has no partner)");
+      auto link = fsi::join_coupled_run(args, scene, args.name, "oscillator", {"implicit", "checkpoint"});
       return serve(link, scene, args);
     } catch (const fsi::PeerFailure& e) {
       fsi::exit_without_finalize(std::string("fsi-oscillator ") + args.name + ": peer failure: " + e.what(), 4);

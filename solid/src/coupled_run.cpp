@@ -16,6 +16,7 @@
 #include "fsi/config.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
+#include "fsi/join_run.hpp"
 #include "fsi/participant.hpp"
 #include "fsi/program_args.hpp"
 #include "fsi/solid/checkpoint.hpp"
@@ -320,19 +321,8 @@ int serve(const fsi::ProgramArgs& args) {
   int argc = 0;
   char** argv = nullptr;
   fsi::MpiSession mpi(argc, argv);
-  fsi::TransportOptions opt;
-  opt.name = name;
-  opt.role = "solid";
-  opt.apply_environment();
-  if (!args.launch.empty()) opt.launch = fsi::parse_launch_mode(args.launch);
-  opt.peer_timeout_s = scene.table("run").real("peer_timeout");
-  opt.capabilities = {"implicit", "checkpoint", "by-id"};
   try {
-    auto link = fsi::Participant::bootstrap(opt);
-    if (!link.coupled())
-      throw fsi::UserError(
-          "the scene has [coupling]: fsi-solid joins a coupled run started by ./fsi run "
-          "(no coupler found)");
+    auto link = fsi::join_coupled_run(args, scene, name, "solid", {"implicit", "checkpoint", "by-id"});
     SolidSolver solver(params, link.comm());
     CoupledSolid solid(solver, link, name, fs::path(args.out_dir) / name);
     if (link.rank() == 0)
