@@ -31,10 +31,21 @@ PeerParticipant::PeerParticipant(fsi::PeerLink& link, std::vector<fsi::FieldSpec
 }
 
 namespace {
+bool same_fields(const InterfaceData& in, const fsi::InterfaceData& wire) {
+  if (in.fields.size() != wire.fields().size()) return false;
+  for (std::size_t i = 0; i < in.fields.size(); ++i)
+    if (in.fields[i].name != wire.fields()[i].name || in.fields[i].components != wire.fields()[i].components)
+      return false;
+  return true;
+}
+
+// Copies into the wire representation; allocates only when the field list or point count grows.
 void to_wire(const InterfaceData& in, fsi::InterfaceData& wire) {
-  std::vector<fsi::FieldSpec> specs;
-  for (const auto& f : in.fields) specs.push_back({f.name, f.components});
-  if (specs != wire.fields()) wire.set_fields(specs);
+  if (!same_fields(in, wire)) {
+    std::vector<fsi::FieldSpec> specs;
+    for (const auto& f : in.fields) specs.push_back({f.name, f.components});
+    wire.set_fields(specs);
+  }
   wire.resize(in.size());
   wire.time = in.time;
   std::copy(in.ids.begin(), in.ids.end(), wire.ids().begin());
