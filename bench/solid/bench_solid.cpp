@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -66,6 +67,12 @@ int main(int argc, char** argv) {
   std::int64_t nb = std::int64_t(model.bonds.size()), nbg = 0;
   MPI_Allreduce(&nb, &nbg, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
   const std::int64_t broken = model.global_broken_bonds();
+  if (std::getenv("SOLID_BENCH_VERBOSE")) {
+    const auto& t = verlet.timers();
+    std::fprintf(stderr, "rank %d: rows %d boundary %zu bonds %lld kernel %.4g bonds/s cpu %.3f wall %.3f | bonds %.3f exchange %.3f integrate %.3f guard %.3f s\n",
+                 model.rank, model.n_own, model.boundary_rows.size(), static_cast<long long>(nb), kernel_rate_local, cpu_local, wall, t.bonds.seconds(),
+                 t.exchange.seconds(), t.integrate.seconds(), t.guard.seconds());
+  }
   if (model.rank == 0) {
     std::printf("solid_particles: %zu\n", model.lattice.size());
     std::printf("solid_directed_bonds: %lld\n", static_cast<long long>(nbg));

@@ -8,6 +8,50 @@ namespace fsi::solid {
 
 namespace {
 
+struct RowSums {
+  double ax = 0.0, ay = 0.0, az = 0.0, intact = 0.0, nb = 0.0, lw = 0.0;
+};
+
+// One row's bond sums. Store = false leaves the weights untouched (most steps break nothing, so
+// writing every weight back only costs memory traffic); a row in which a bond breaks is run
+// again with Store = true, by the same arithmetic, so its sums and weights are those of a
+// single storing pass.
+template <bool Break, bool Store>
+inline RowSums bond_row(std::int64_t b0, std::int64_t b1, double xi, double yi, double zi,
+                        const std::int32_t* __restrict nbr, const std::uint16_t* __restrict off,
+                        float* __restrict wb, const double* __restrict len, const double* __restrict inv_len,
+                        const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                        double s0) {
+  double ax = 0.0, ay = 0.0, az = 0.0, intact = 0.0, nb = 0.0, lw = 0.0;
+  // SIMD over the row: the lane order of the reduction is fixed by the row, which is the same
+  // on every decomposition, so results stay decomposition-independent. The breaking check is
+  // a select (no branch): keep = 0 for a breakable bond (w > 0) stretched beyond s0.
+#pragma omp simd reduction(+ : ax, ay, az, intact, nb, lw)
+  for (std::int64_t b = b0; b < b1; ++b) {
+    const std::int32_t j = nbr[b];
+    const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const std::uint16_t o = off[b];
+    const double L = len[o];
+    const double s = (r - L) * inv_len[o];
+    double w = double(wb[b]);
+    if constexpr (Break) {
+      const double keep = (w > 0.0 && s > s0) ? 0.0 : 1.0;
+      nb += 1.0 - keep;
+      lw += (1.0 - keep) * L * w;
+      w *= keep;
+      if constexpr (Store) wb[b] = float(w);
+    }
+    const double aw = std::fabs(w);
+    const double coef = aw * s / r;
+    ax += coef * dx;
+    ay += coef * dy;
+    az += coef * dz;
+    intact += aw;
+  }
+  return {ax, ay, az, intact, nb, lw};
+}
+
 template <bool Break>
 BondPass bond_loop(SolidModel& m, const std::int32_t* rows, std::int32_t n) {
   const std::int64_t* __restrict row = m.bonds.row.data();
@@ -31,40 +75,16 @@ BondPass bond_loop(SolidModel& m, const std::int32_t* rows, std::int32_t n) {
   for (std::int32_t k = 0; k < n; ++k) {
     const std::int32_t i = rows ? rows[k] : k;
     const double xi = x[i], yi = y[i], zi = z[i];
-    double ax = 0.0, ay = 0.0, az = 0.0, intact = 0.0, nb = 0.0, lw = 0.0;
     const std::int64_t b0 = row[i], b1 = row[i + 1];
-    // SIMD over the row: the lane order of the reduction is fixed by the row, which is the same
-    // on every decomposition, so results stay decomposition-independent. The breaking check is
-    // a select (no branch): keep = 0 for a breakable bond (w > 0) stretched beyond s0.
-#pragma omp simd reduction(+ : ax, ay, az, intact, nb, lw)
-    for (std::int64_t b = b0; b < b1; ++b) {
-      const std::int32_t j = nbr[b];
-      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const std::uint16_t o = off[b];
-      const double L = len[o];
-      const double s = (r - L) * inv_len[o];
-      double w = double(wb[b]);
-      if constexpr (Break) {
-        const double keep = (w > 0.0 && s > s0) ? 0.0 : 1.0;
-        nb += 1.0 - keep;
-        lw += (1.0 - keep) * L * w;
-        w *= keep;
-        wb[b] = float(w);
-      }
-      const double aw = std::fabs(w);
-      const double coef = aw * s / r;
-      ax += coef * dx;
-      ay += coef * dy;
-      az += coef * dz;
-      intact += aw;
-    }
-    fx[i] = cV * ax;
-    fy[i] = cV * ay;
-    fz[i] = cV * az;
-    damage[i] = wtot[i] > 0.0 ? 1.0 - intact / wtot[i] : 0.0;
-    broken += std::int64_t(nb);
-    broken_lw += lw;
+    RowSums r = bond_row<Break, false>(b0, b1, xi, yi, zi, nbr, off, wb, len, inv_len, x, y, z, s0);
+    if (Break && r.nb > 0.0)
+      r = bond_row<Break, true>(b0, b1, xi, yi, zi, nbr, off, wb, len, inv_len, x, y, z, s0);
+    fx[i] = cV * r.ax;
+    fy[i] = cV * r.ay;
+    fz[i] = cV * r.az;
+    damage[i] = wtot[i] > 0.0 ? 1.0 - r.intact / wtot[i] : 0.0;
+    broken += std::int64_t(r.nb);
+    broken_lw += r.lw;
   }
   BondPass pass;
   pass.newly_broken = broken;
