@@ -36,18 +36,14 @@ void VelocityVerlet::compute_forces() {
     compute_bond_forces(m_);
     timers_.bonds.stop();
   } else {
-    // Interior rows need no ghost: compute them while the ghost positions travel.
+    // One pass over the rows in order after the (small, shared-memory) ghost exchange: splitting
+    // the rows into interior and boundary passes to overlap the exchange costs more in locality
+    // than the exchange itself.
     timers_.exchange.start();
-    m_.begin_exchange_positions();
+    m_.exchange_positions();
     timers_.exchange.stop();
     timers_.bonds.start();
-    compute_bond_forces(m_, m_.interior_rows);
-    timers_.bonds.stop();
-    timers_.exchange.start();
-    m_.finish_exchange_positions();
-    timers_.exchange.stop();
-    timers_.bonds.start();
-    compute_bond_forces(m_, m_.boundary_rows);
+    compute_bond_forces(m_);
     timers_.bonds.stop();
   }
   if (m_.params.contact) {
