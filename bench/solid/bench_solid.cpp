@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
   const std::int64_t broken = model.global_broken_bonds();
   if (std::getenv("SOLID_BENCH_VERBOSE")) {
     const auto& t = verlet.timers();
-    std::fprintf(stderr, "rank %d: rows %d boundary %zu bonds %lld kernel %.4g bonds/s cpu %.3f wall %.3f | bonds %.3f exchange %.3f integrate %.3f guard %.3f s\n",
-                 model.rank, model.n_own, model.boundary_rows.size(), static_cast<long long>(nb), kernel_rate_local, cpu_local, wall, t.bonds.seconds(),
+    std::fprintf(stderr, "rank %d: rows %d bonds %lld kernel %.4g bonds/s cpu %.3f wall %.3f | bonds %.3f exchange %.3f integrate %.3f guard %.3f s\n",
+                 model.rank, model.n_own, static_cast<long long>(nb), kernel_rate_local, cpu_local, wall, t.bonds.seconds(),
                  t.exchange.seconds(), t.integrate.seconds(), t.guard.seconds());
   }
   if (model.rank == 0) {

@@ -103,17 +103,8 @@ BondPass finish_pass(SolidModel& m, const BondPass& pass) {
 }
 }  // namespace
 
-BondPass compute_bond_forces(SolidModel& m, const std::vector<std::int32_t>& rows) {
-  const auto n = std::int32_t(rows.size());
-  return finish_pass(m, m.params.breaking ? bond_loop<true>(m, rows.data(), n) : bond_loop<false>(m, rows.data(), n));
-}
-
 BondPass compute_bond_forces(SolidModel& m) {
-  const BondPass pass = m.params.breaking ? bond_loop<true>(m, nullptr, m.n_own) : bond_loop<false>(m, nullptr, m.n_own);
-  m.broken_bonds += pass.newly_broken;
-  m.fracture_energy_local += pass.fracture_energy;
-  if (pass.newly_broken > 0) ++m.bond_epoch;
-  return pass;
+  return finish_pass(m, m.params.breaking ? bond_loop<true>(m, nullptr, m.n_own) : bond_loop<false>(m, nullptr, m.n_own));
 }
 
 }  // namespace fsi::solid

@@ -180,11 +180,6 @@ SolidModel::SolidModel(SolidParams prm, MPI_Comm c) : params(std::move(prm)), co
         face_bond[6 * i + std::size_t(2 * axis + sign)] = std::int32_t(b);
       }
     }
-  for (std::int32_t i = 0; i < n_own; ++i) {
-    bool ghost = false;
-    for (auto b = bonds.row[std::size_t(i)]; b < bonds.row[std::size_t(i) + 1]; ++b) ghost |= bonds.nbr[std::size_t(b)] >= n_own;
-    (ghost ? boundary_rows : interior_rows).push_back(i);
-  }
   choose_dt();
 }
 

@@ -18,8 +18,5 @@ struct BondPass {
 // Overwrites m.fx/fy/fz with the bond force densities and m.damage; breaks bonds when
 // m.params.breaking. Updates m.broken_bonds, m.fracture_energy_local, m.bonds_changed.
 BondPass compute_bond_forces(SolidModel& m);
-// The same for a subset of the owned rows (e.g. the interior rows while the ghost exchange is
-// in flight, then the boundary rows).
-BondPass compute_bond_forces(SolidModel& m, const std::vector<std::int32_t>& rows);
 
 }  // namespace fsi::solid

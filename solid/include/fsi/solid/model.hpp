@@ -97,8 +97,6 @@ class SolidModel {
   std::vector<std::uint8_t> marker_allowed;  // n_own: not clamped, not in a nomarker region
   std::vector<std::int32_t> face_bond;       // 6 per owned particle: bond id of ±x,±y,±z or -1
   BondList bonds;
-  std::vector<std::int32_t> interior_rows;  // owned rows whose partners are all owned
-  std::vector<std::int32_t> boundary_rows;  // owned rows with a ghost partner
   GhostExchange exchange;          // bond ghosts (fixed)
   GhostExchange contact_exchange;  // contact ghosts (rebuilt with the contact list)
   ContactList contact;
