@@ -2,7 +2,7 @@
 # guard, dt refusal; and the fsi-fluid command line (--check, blow-up exit).
 set(fluid_it_env "OMPI_MCA_btl_tcp_if_include=lo;OMPI_MCA_oob_tcp_if_include=lo;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 set(fluid_cfg_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../../configs/verification)
-add_executable(fluid_integration_tests test_restart.cpp ../../unit/fluid/test_main_mpi.cpp)
+add_executable(fluid_integration_tests test_restart.cpp ${PROJECT_SOURCE_DIR}/tests/lib/mpi_gtest_main.cpp)
 target_link_libraries(fluid_integration_tests PRIVATE fsi_fluid GTest::gtest)
 target_compile_definitions(fluid_integration_tests PRIVATE FSI_FLUID_CONFIG_DIR="${fluid_cfg_dir}")
 add_test(NAME fluid_restart_blowup

@@ -1,5 +1,5 @@
 file(GLOB fluid_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(fluid_unit_tests ${fluid_unit_sources})
+add_executable(fluid_unit_tests ${fluid_unit_sources} ${PROJECT_SOURCE_DIR}/tests/lib/mpi_gtest_main.cpp)
 target_link_libraries(fluid_unit_tests PRIVATE fsi_fluid GTest::gtest)
 add_test(NAME fluid_unit COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 1 $<TARGET_FILE:fluid_unit_tests>)
 set_tests_properties(fluid_unit PROPERTIES LABELS "unit" TIMEOUT 60

@@ -15,7 +15,7 @@ target_include_directories(fluid_poisson_under_test PUBLIC
   ${PROJECT_SOURCE_DIR}/fluid/include ${PROJECT_SOURCE_DIR}/common/include)
 target_link_libraries(fluid_poisson_under_test PUBLIC MPI::MPI_CXX PkgConfig::FFTW)
 
-add_executable(fluid_poisson_unit_tests main_mpi.cpp test_layout.cpp test_poisson.cpp
+add_executable(fluid_poisson_unit_tests ${PROJECT_SOURCE_DIR}/tests/lib/mpi_gtest_main.cpp test_layout.cpp test_poisson.cpp
   test_allocation.cpp)
 target_link_libraries(fluid_poisson_unit_tests PRIVATE fluid_poisson_under_test GTest::gtest)
 

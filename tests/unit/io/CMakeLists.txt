@@ -3,7 +3,7 @@ set(io_mpi_env
   OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
 
-add_executable(io_unit_tests main_mpi.cpp test_h5_writer.cpp test_h5_alloc.cpp test_xdmf.cpp)
+add_executable(io_unit_tests ${PROJECT_SOURCE_DIR}/tests/lib/mpi_gtest_main.cpp test_h5_writer.cpp test_h5_alloc.cpp test_xdmf.cpp)
 target_link_libraries(io_unit_tests PRIVATE fsi_common GTest::gtest)
 
 # Same tests on 1 and 2 ranks: offsets, empty ranks and collective paths differ.

@@ -1,4 +1,5 @@
-// GoogleTest main for MPI tests: every rank runs every test; only rank 0 prints.
+// GoogleTest main for every MPI unit test (tests/unit/{fluid,fluid_poisson,io,solid}, tests/integration/fluid): every rank runs
+// every test, only rank 0 prints, and the exit code is the worst over all ranks.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
