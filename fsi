@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # poroFSI launcher: setup | build | run | demo | test | bench | docs.  `./fsi help` for usage.
-set -euo pipefail
+set -eEuo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 BUILD="${FSI_BUILD_DIR:-$ROOT/build/release}"
 JOBS="${FSI_JOBS:-$(nproc)}"
@@ -28,17 +28,28 @@ usage: ./fsi COMMAND [ARGS]
 USAGE
 }
 
+die() { echo "fsi: $*" >&2; exit 1; }
+# Any other failing command still ends the launcher with a one-line reason.
+trap 'rc=$?; echo "fsi: \`${BASH_COMMAND}\` failed with status $rc" >&2; exit $rc' ERR
+
 cmd_setup() {
   local missing=() installed
-  installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${PACKAGES[@]}" 2>/dev/null | awk '/ok installed/ {print $1}')
+  # dpkg-query exits 1 when any named package is unknown or absent; that is the normal case on a
+  # fresh machine, so its status is not an error here (its output still lists what is installed).
+  installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${PACKAGES[@]}" 2>/dev/null | awk '/ok installed/ {print $1}' || true)
   for p in "${PACKAGES[@]}"; do
     grep -qx "$p" <<<"$installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
   echo "fsi setup: installing ${missing[*]}"
-  local sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || die "setup: not root and no sudo; install as root: apt-get install ${missing[*]}"
+    sudo="sudo"
+  fi
+  $sudo apt-get update -qq || die "setup: 'apt-get update' failed (status $?); check the network or the apt sources"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" \
+    || die "setup: 'apt-get install' failed (status $?) for: ${missing[*]}"
 }
 
 cmd_build() {
@@ -55,7 +66,7 @@ ensure_built() { cmd_build; }
 
 cmd_run() {
   ensure_built
-  /usr/bin/python3 "$ROOT/tools/fsi_run.py" --bin "$BUILD/bin" "$@"
+  exec /usr/bin/python3 "$ROOT/tools/fsi_run.py" --bin "$BUILD/bin" "$@"
 }
 
 cmd_demo() {
