@@ -34,7 +34,7 @@ enable_testing()
 include(GoogleTest)
 
 # Each room of the tree owns its CMakeLists.txt; this file only lists them.
-foreach(dir proto common coupler oscillator fluid solid tests bench tools)
+foreach(dir proto common coupler oscillator fluid solid rigid tests bench tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
