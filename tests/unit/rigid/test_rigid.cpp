@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fsi/error.hpp"
 #include "fsi/rigid/body_load.hpp"
 #include "fsi/rigid/motion.hpp"
 #include "fsi/rigid/surface_points.hpp"
@@ -151,6 +152,58 @@ TEST(RigidLoad, UniformPressureGivesNoForceAndShearGivesForceAndTorque) {
   const auto ls = fsi::rigid::integrate_load(s.position, s.area, shear, {0.0, 0.0, 0.0});
   EXPECT_NEAR(ls.force[0], 1.0, 1e-12);
   EXPECT_NEAR(ls.torque[2], -0.5, 1e-12);
+}
+
+}  // namespace
+
+#include "fsi/config.hpp"
+#include "fsi/rigid/rigid_body.hpp"
+#include "fsi/rigid/schema.hpp"
+
+namespace {
+
+fsi::rigid::RigidBody body_from(const std::string& extra) {
+  auto scene = fsi::config::Scene::parse(
+      "[solid]\nspacing = 0.05\ndensity = 1000.0\n" + extra +
+          "[[solid.shape]]\nkind = \"sphere\"\ncenter = [0.5, 0.5, 0.5]\nradius = 0.2\n",
+      "rigid.toml", {});
+  scene.validate(fsi::rigid::rigid_schema(), {"*"});
+  return fsi::rigid::RigidBody(scene.table("solid"));
+}
+
+TEST(RigidBody, SolidSceneReadsAsFixedSphereWithMarkersAndExactCheckpoint) {
+  auto b = body_from("");
+  EXPECT_EQ(b.motion().kind, fsi::rigid::Motion::Kind::Fixed);
+  EXPECT_NEAR(b.reference_point()[0], 0.5, 1e-15);
+  const std::size_t n = b.marker_count();
+  ASSERT_GT(n, 50u);
+  std::vector<double> x(3 * n), a(n), t(3 * n, 0.0);
+  b.positions(x);
+  b.areas(a);
+  double area = 0.0;
+  for (double v : a) area += v;
+  EXPECT_NEAR(area, 4.0 * pi * 0.04, 1e-12);
+  for (std::size_t k = 0; k < n; ++k) t[3 * k] = 3.0;  // uniform 3 Pa along x
+  b.set_time(0.25);
+  EXPECT_NEAR(b.apply_tractions(t).force[0], 3.0 * area, 1e-12);
+  auto c = body_from("");
+  c.deserialize(b.serialize(), "test");
+  EXPECT_EQ(c.time(), b.time());
+  EXPECT_EQ(c.load().force[0], b.load().force[0]);
+  EXPECT_THROW(c.deserialize("rigid-body 1\nnan\n0 0 0\n0 0 0\n", "bad"), fsi::UserError);
+}
+
+TEST(RigidBody, OscillatingMarkersMoveWithTheBody) {
+  auto b = body_from("motion = \"oscillating\"\nmotion_amplitude = [0.01, 0.0, 0.0]\nmotion_frequency = 2.0\n");
+  const std::size_t n = b.marker_count();
+  std::vector<double> x0(3 * n), x1(3 * n), v(3 * n);
+  b.positions(x0);
+  b.set_time(0.125);  // a quarter period: displacement = amplitude, velocity 0
+  b.positions(x1);
+  b.velocities(v);
+  EXPECT_NEAR(x1[0] - x0[0], 0.01, 1e-15);
+  EXPECT_NEAR(v[0], 0.0, 1e-12);
+  EXPECT_THROW(body_from("motion = \"oscillating\"\n"), fsi::UserError);  // no frequency
 }
 
 }  // namespace
