@@ -1,10 +1,39 @@
 #include "fsi/solid/markers.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "fsi/solid/model.hpp"
 
 namespace fsi::solid {
+
+namespace {
+
+// Deformation gradient at owned particle i from its intact face bonds: column d is the
+// central (or, at a surface, one-sided) difference of the current positions along ±e_d over the
+// lattice spacing; a direction with no intact face bond keeps the reference column e_d.
+Eigen::Matrix3d face_deformation_gradient(const SolidModel& m, std::size_t i, int dims) {
+  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+  const double h = m.params.spacing;
+  const auto pos = [&](std::size_t j) { return Eigen::Vector3d(m.x[j], m.y[j], m.z[j]); };
+  const auto intact = [&](int f) -> std::ptrdiff_t {
+    const std::int32_t b = m.face_bond[6 * i + std::size_t(f)];
+    if (b < 0 || m.bonds.w[std::size_t(b)] == 0.0f) return -1;
+    return std::ptrdiff_t(m.bonds.nbr[std::size_t(b)]);
+  };
+  for (int d = 0; d < dims; ++d) {
+    const std::ptrdiff_t up = intact(2 * d), down = intact(2 * d + 1);
+    if (up >= 0 && down >= 0)
+      F.col(d) = (pos(std::size_t(up)) - pos(std::size_t(down))) / (2.0 * h);
+    else if (up >= 0)
+      F.col(d) = (pos(std::size_t(up)) - pos(i)) / h;
+    else if (down >= 0)
+      F.col(d) = (pos(i) - pos(std::size_t(down))) / h;
+  }
+  return F;
+}
+
+}  // namespace
 
 bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
   if (m.bonds_changed) {  // weights edited outside the bond kernel
@@ -13,7 +42,9 @@ bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
   }
   const bool rebuild = mk.epoch != m.bond_epoch;
   if (rebuild) {
-    for (auto* v : {&mk.x, &mk.y, &mk.z, &mk.vx, &mk.vy, &mk.vz, &mk.nx, &mk.ny, &mk.nz, &mk.area}) v->clear();
+    for (auto* v : {&mk.x, &mk.y, &mk.z, &mk.vx, &mk.vy, &mk.vz, &mk.nx, &mk.ny, &mk.nz, &mk.area, &mk.ax0,
+                    &mk.ay0, &mk.az0})
+      v->clear();
     mk.particle.clear();
     mk.id.clear();
     const double thickness = m.params.thickness > 0.0 ? m.params.thickness : m.params.spacing;
@@ -32,13 +63,12 @@ bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
       if (len == 0.0) continue;
       mk.particle.push_back(std::int32_t(i));
       mk.id.push_back(m.gid[i]);
-      mk.nx.push_back(s[0] / len);
-      mk.ny.push_back(s[1] / len);
-      mk.nz.push_back(s[2] / len);
-      mk.area.push_back(len * face_area);
+      mk.ax0.push_back(s[0] * face_area);
+      mk.ay0.push_back(s[1] * face_area);
+      mk.az0.push_back(s[2] * face_area);
     }
     const std::size_t n = mk.particle.size();
-    for (auto* v : {&mk.x, &mk.y, &mk.z, &mk.vx, &mk.vy, &mk.vz}) v->resize(n);
+    for (auto* v : {&mk.x, &mk.y, &mk.z, &mk.vx, &mk.vy, &mk.vz, &mk.nx, &mk.ny, &mk.nz, &mk.area}) v->resize(n);
     mk.epoch = m.bond_epoch;
   }
   for (std::size_t k = 0; k < mk.particle.size(); ++k) {
@@ -49,6 +79,17 @@ bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
     mk.vx[k] = m.vx[i];
     mk.vy[k] = m.vy[i];
     mk.vz[k] = m.vz[i];
+    // Nanson: the deformed vector area is cof(F) a0 = det(F) F^{-T} a0. An inverted or
+    // degenerate local gradient (crushed particle) keeps the reference vector area.
+    const Eigen::Matrix3d F = face_deformation_gradient(m, i, m.params.dimension);
+    const Eigen::Vector3d a0(mk.ax0[k], mk.ay0[k], mk.az0[k]);
+    const double J = F.determinant();
+    const Eigen::Vector3d a = J > 1e-3 ? Eigen::Vector3d(J * F.inverse().transpose() * a0) : a0;
+    const double len = a.norm();
+    mk.nx[k] = a[0] / len;
+    mk.ny[k] = a[1] / len;
+    mk.nz[k] = a[2] / len;
+    mk.area[k] = len;
   }
   return rebuild;
 }

@@ -63,3 +63,47 @@ TEST(SolidMarkers, ClampedParticlesAreNotMarkers) {
   // 56 surface particles minus the 16 clamped ones; layer 1 stays covered by the clamp.
   EXPECT_EQ(sums(mk).count, 56.0 - 16.0);
 }
+
+// Normals and areas follow the deformation (Nanson's formula on the face-bond gradient):
+// a rigid rotation turns every normal and keeps every area; a uniform stretch λ along x keeps the
+// normals and scales the ±y and ±z face areas by λ, the ±x ones not at all.
+TEST(SolidMarkers, NormalsAndAreasInTheDeformedFrame) {
+  SolidModel m(test::params_from_text(test::box_scene(5, 5, 5)), MPI_COMM_WORLD);
+  SurfaceMarkers mk;
+  update_markers(m, mk);
+  const Sums s0 = sums(mk);
+  const std::size_t n_local = m.x.size();
+  for (std::size_t i = 0; i < n_local; ++i) {  // 90° about z: (x, y) -> (−y, x)
+    m.x[i] = -m.Y0[i];
+    m.y[i] = m.X0[i];
+    m.z[i] = m.Z0[i];
+  }
+  update_markers(m, mk);
+  Sums s = sums(mk);
+  EXPECT_NEAR(s.ax, 0.0, 1e-18);
+  EXPECT_NEAR(s.abs_ax, s0.abs_ax, 1e-15);  // the old ±y faces now face ±x
+  for (std::size_t k = 0; k < mk.size(); ++k) {
+    const auto i = std::size_t(mk.particle[k]);
+    if (std::fabs(m.X0[i] - 0.0) < 1e-9 && m.Y0[i] > 1e-4 && m.Y0[i] < 3e-3 && m.Z0[i] > 1e-4 && m.Z0[i] < 3e-3) {
+      EXPECT_NEAR(mk.nx[k], 0.0, 1e-12);  // the −x face now faces −y
+      EXPECT_NEAR(mk.ny[k], -1.0, 1e-12);
+    }
+  }
+  const double stretch = 1.1;
+  for (std::size_t i = 0; i < n_local; ++i) {
+    m.x[i] = stretch * m.X0[i];
+    m.y[i] = m.Y0[i];
+    m.z[i] = m.Z0[i];
+  }
+  update_markers(m, mk);
+  s = sums(mk);
+  EXPECT_NEAR(s.abs_ax, s0.abs_ax, 1e-15);
+  double abs_ay = 0.0, abs_ay0 = 0.0;
+  for (std::size_t k = 0; k < mk.size(); ++k) {
+    abs_ay += mk.area[k] * std::fabs(mk.ny[k]);
+    abs_ay0 += std::fabs(mk.ay0[k]);
+  }
+  double in[2] = {abs_ay, abs_ay0}, out[2];
+  MPI_Allreduce(in, out, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_NEAR(out[0], stretch * out[1], 1e-15);
+}

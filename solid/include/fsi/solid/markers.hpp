@@ -2,13 +2,16 @@
 // Surface markers for the fluid (DESIGN.md §2, §4): the owned particles that face the fluid.
 // A particle faces the fluid on each of its six lattice faces (±x, ±y, ±z) where the face
 // neighbour is missing or the bond to it is broken. Its marker carries
-//   normal n = Σ f / |Σ f| over the exposed outward face directions f (reference frame), and
-//   area   A = |Σ f| Δ_s² (3D; Δ_s t in 2D) — the vector area, so a uniform pressure p gives
-//            the exact force −p A n on a corner or edge particle (Σ of its exposed faces).
+//   normal n = a / |a| and area A = |a|, with a the vector area of its exposed faces in the
+//   current frame: a0 = Σ f Δ_s² (3D; Δ_s t in 2D) over the exposed outward face directions f
+//   in the reference frame, mapped by Nanson's formula a = det(F) F^{-T} a0 with F the local
+//   deformation gradient from the intact face bonds (central or one-sided differences). So a
+//   uniform pressure p gives the exact force −p A n on a corner or edge particle, and normals
+//   turn with the body.
 // Particles whose exposed faces cancel (a one-particle-thin sheet) carry no net vector area
 // and are left out. Clamped and nomarker particles are never markers. The marker set is
 // recomputed when bonds broke since this set was built (SolidModel::bond_epoch); positions and
-// velocities are refreshed on every call. Marker ids are the particles' global ids.
+// velocities, normals and areas are refreshed on every call. Marker ids are the particles' global ids.
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +26,7 @@ struct SurfaceMarkers {
   std::vector<double> vx, vy, vz;      // m/s
   std::vector<double> nx, ny, nz;      // outward unit normal
   std::vector<double> area;            // m^2
+  std::vector<double> ax0, ay0, az0;   // reference-frame vector area a0 (m^2)
   std::uint64_t epoch = 0;             // SolidModel::bond_epoch this set was built at
   std::size_t size() const { return particle.size(); }
 };
