@@ -18,7 +18,7 @@ Vec3 vec3(const config::Table& t, const std::string& key) {
 }  // namespace
 
 RigidBody::RigidBody(const config::Table& t) {
-  const solid::Geometry g = solid::geometry_from_tables(t.tables("shape"));
+  const solid::Geometry g = solid::geometry_from_tables(t.tables("shape"), t.real("spacing"));
   reference_ = sample_geometry(g, t.real("spacing"));
   ids_.resize(reference_.size());
   for (std::size_t k = 0; k < ids_.size(); ++k) ids_[k] = std::int64_t(k);

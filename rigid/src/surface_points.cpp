@@ -105,6 +105,7 @@ SurfacePoints sample_shape(const Shape& shape, double spacing) {
     case Shape::Kind::Sphere: sample_sphere(shape, spacing, s); break;
     case Shape::Kind::Box: sample_box(shape, spacing, s); break;
     case Shape::Kind::Cylinder: sample_cylinder(shape, spacing, s); break;
+    case Shape::Kind::Porous: throw UserError("fsi-rigid has no surface for a porous shape; use fsi-solid");
   }
   return s;
 }

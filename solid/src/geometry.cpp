@@ -36,6 +36,8 @@ bool Shape::contains(const Vec3& x) const {
       const double r2 = dot(d, d) - t * t * len2;
       return r2 <= radius * radius;
     }
+    case Kind::Porous:
+      return porous->contains(x);
   }
   return false;
 }
@@ -43,6 +45,7 @@ bool Shape::contains(const Vec3& x) const {
 void Shape::bounds(Vec3& lo, Vec3& hi) const {
   switch (kind) {
     case Kind::Box:
+    case Kind::Porous:
       lo = min;
       hi = max;
       return;
@@ -89,7 +92,7 @@ void Geometry::bounds(Vec3& lo, Vec3& hi) const {
   }
 }
 
-Shape shape_from_table(const config::Table& t) {
+Shape shape_from_table(const config::Table& t, double spacing) {
   Shape s;
   const std::string kind = t.string("kind");
   if (kind == "box") {
@@ -103,6 +106,25 @@ Shape shape_from_table(const config::Table& t) {
     s.center = vec3(t, "center");
     s.radius = t.real("radius");
     if (s.radius <= 0.0) t.fail("radius", "a sphere needs radius > 0");
+  } else if (kind == "porous") {
+    if (!(spacing > 0.0)) t.fail("kind", "a porous medium is a [[solid.shape]], not a region");
+    s.kind = Shape::Kind::Porous;
+    s.min = vec3(t, "min");
+    s.max = vec3(t, "max");
+    PorousSpec p;
+    p.min = s.min;
+    p.max = s.max;
+    p.diameter = t.real("diameter");
+    p.porosity = t.real("porosity");
+    p.seed = std::uint64_t(t.integer("seed"));
+    p.mode = t.string("mode") == "void-spheres" ? PorousSpec::Mode::VoidSpheres : PorousSpec::Mode::SolidSpheres;
+    p.spacing = spacing;
+    if (p.diameter <= 0.0) t.fail("diameter", "a porous medium needs a sphere diameter > 0");
+    try {
+      s.porous = std::make_shared<const PorousMedium>(p);
+    } catch (const UserError& e) {
+      t.fail("porosity", e.what());
+    }
   } else {
     s.kind = Shape::Kind::Cylinder;
     s.p0 = vec3(t, "p0");
@@ -115,9 +137,9 @@ Shape shape_from_table(const config::Table& t) {
   return s;
 }
 
-Geometry geometry_from_tables(const std::vector<config::Table>& shapes) {
+Geometry geometry_from_tables(const std::vector<config::Table>& shapes, double spacing) {
   Geometry g;
-  for (const auto& t : shapes) g.ops.push_back({shape_from_table(t), t.string("op") == "subtract"});
+  for (const auto& t : shapes) g.ops.push_back({shape_from_table(t, spacing), t.string("op") == "subtract"});
   if (g.ops.empty() || std::all_of(g.ops.begin(), g.ops.end(), [](auto& o) { return o.subtract; }))
     throw UserError("solid: the scene needs at least one [[solid.shape]] with op = \"add\"");
   return g;

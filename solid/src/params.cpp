@@ -29,7 +29,7 @@ SolidParams params_from_scene(const config::Scene& scene) {
   p.dt_safety = t.real("dt_safety");
   p.allow_unstable_dt = t.boolean("allow_unstable_dt");
   p.blowup_velocity = t.real("blowup_velocity");
-  p.geometry = geometry_from_tables(t.tables("shape"));
+  p.geometry = geometry_from_tables(t.tables("shape"), t.real("spacing"));
   p.regions = regions_from_tables(t.tables("region"));
   for (const auto& w : t.tables("wall")) {
     const auto pt = w.reals("point"), n = w.reals("normal");

@@ -9,9 +9,10 @@ using config::Type;
 
 std::vector<Param> shape_params() {
   return {
-      {"kind", Type::String, "\"box\"", "", "shape kind", {}, {}, {"box", "sphere", "cylinder"}},
-      {"min", Type::RealList, "[0.0, 0.0, 0.0]", "m", "box: lower corner"},
-      {"max", Type::RealList, "[0.0, 0.0, 0.0]", "m", "box: upper corner"},
+      {"kind", Type::String, "\"box\"", "", "shape kind (porous: a random medium of spheres in the box "
+                                           "min..max, shapes only)", {}, {}, {"box", "sphere", "cylinder", "porous"}},
+      {"min", Type::RealList, "[0.0, 0.0, 0.0]", "m", "box, porous: lower corner"},
+      {"max", Type::RealList, "[0.0, 0.0, 0.0]", "m", "box, porous: upper corner"},
       {"center", Type::RealList, "[0.0, 0.0, 0.0]", "m", "sphere: centre"},
       {"radius", Type::Real, "0.0", "m", "sphere/cylinder: radius", 0.0},
       {"p0", Type::RealList, "[0.0, 0.0, 0.0]", "m", "cylinder: first axis end point"},
@@ -63,6 +64,15 @@ const config::Schema& solid_schema() {
     Section shape{"solid.shape", "Geometry: shapes combined in file order (op add = union, subtract = "
                                  "difference).",
                   shape_params(), true};
+    shape.params.push_back({"diameter", Type::Real, "0.01", "m", "porous: sphere diameter D", 0.0, {}, {}, true});
+    shape.params.push_back({"porosity", Type::Real, "0.65", "", "porous: target void fraction of the box, "
+                                                              "measured on the lattice (reached within 0.01)",
+                            0.0, 1.0});
+    shape.params.push_back({"seed", Type::Int, "1", "", "porous: random seed (same seed, same medium)", 0.0});
+    shape.params.push_back({"mode", Type::String, "\"solid-spheres\"", "", "porous: solid-spheres = union of "
+                                                                         "spheres; void-spheres = spheres carved "
+                                                                         "from the box",
+                            {}, {}, {"solid-spheres", "void-spheres"}});
     shape.params.push_back({"op", Type::String, "\"add\"", "", "combine by union or difference", {}, {},
                             {"add", "subtract"}});
     Section region{"solid.region", "Named particle sets selected by a shape.", shape_params(), true};

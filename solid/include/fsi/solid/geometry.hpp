@@ -3,22 +3,25 @@
 // difference ("subtract") in file order, and named regions (clamp, prescribed velocity, load,
 // no-fail, no-marker) that select particles by a shape.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "fsi/config.hpp"
+#include "fsi/solid/porous_medium.hpp"
 
 namespace fsi::solid {
 
 using Vec3 = std::array<double, 3>;
 
 struct Shape {
-  enum class Kind { Box, Sphere, Cylinder };
+  enum class Kind { Box, Sphere, Cylinder, Porous };
   Kind kind = Kind::Box;
   Vec3 min{}, max{};     // box corners (m)
   Vec3 center{};         // sphere centre (m)
   double radius = 0.0;   // sphere / cylinder radius (m)
   Vec3 p0{}, p1{};       // cylinder axis end points (m)
+  std::shared_ptr<const PorousMedium> porous;  // porous medium in the box min..max
   bool contains(const Vec3& x) const;
   void bounds(Vec3& lo, Vec3& hi) const;  // axis-aligned bounding box
 };
@@ -44,9 +47,10 @@ struct Region {
   Vec3 force_density{};  // N/m^3, Kind::Load
 };
 
-// Reads [[solid.shape]] and [[solid.region]] (validated with solid_schema()).
-Shape shape_from_table(const config::Table& t);
-Geometry geometry_from_tables(const std::vector<config::Table>& shapes);
+// Reads [[solid.shape]] and [[solid.region]] (validated with solid_schema()). `spacing` is the
+// lattice spacing a porous medium's porosity is measured on (0: porous shapes are refused).
+Shape shape_from_table(const config::Table& t, double spacing = 0.0);
+Geometry geometry_from_tables(const std::vector<config::Table>& shapes, double spacing);
 std::vector<Region> regions_from_tables(const std::vector<config::Table>& regions);
 
 }  // namespace fsi::solid
