@@ -1,10 +1,10 @@
-# --- fsi_coupling (helper "schemes"): coupling schemes, accelerations, convergence measures,
-# exact oscillator solution. Self-contained block; the coupler program follows below.
+# --- fsi_coupling: coupling schemes, accelerations, convergence measures, the in-process
+# participant. Self-contained block; the coupler program follows below.
 file(GLOB fsi_coupling_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/scheme*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/acceleration*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/convergence*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/oscillator_exact*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/local_participant.cpp)
 if(fsi_coupling_sources)
   add_library(fsi_coupling STATIC ${fsi_coupling_sources})
   target_include_directories(fsi_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

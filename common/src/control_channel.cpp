@@ -250,7 +250,8 @@ struct ControlChannel::Impl {
         guard_peer_name +
         (it->second.closed.empty() ? " went silent for " + std::to_string(silent) + " s"
                                    : " is gone (" + it->second.closed + ")") +
-        " while " + guard_what + ": it died or hangs; ending this process (status 75)";
+        " while " + guard_what + ": it died or hangs; ending this process (status " +
+        std::to_string(kPeerLostExitCode) + ")";
     std::vector<PeerId> others;
     for (const auto& [id, state] : peers)
       if (state.watched && id != guard_peer) others.push_back(id);

@@ -107,27 +107,64 @@ std::ptrdiff_t IdIndex::find(std::int64_t id) const {
   return it == position_.end() ? -1 : it->second;
 }
 
-void select_by_id(const InterfaceData& from, const IdIndex& index,
-                  std::span<const std::int64_t> owned, InterfaceData& out) {
+namespace {
+// Copies the entries of `from` at position(k) into out's entry k (zeros where position(k) < 0).
+template <class Position>
+std::size_t copy_selected(const InterfaceData& from, std::span<const std::int64_t> owned,
+                          InterfaceData& out, MissingIds missing, Position&& position) {
   if (out.fields() != from.fields()) out.set_fields(from.fields());
   out.resize(owned.size());
   out.time = from.time;
-  auto out_ids = out.ids();
-  for (std::size_t k = 0; k < owned.size(); ++k) out_ids[k] = owned[k];
-  for (std::size_t f = 0; f < from.fields().size(); ++f) {
-    const auto c = static_cast<std::size_t>(from.fields()[f].components);
-    const auto src = from.field(f);
-    auto dst = out.field(f);
-    for (std::size_t k = 0; k < owned.size(); ++k) {
-      const std::ptrdiff_t pos = index.find(owned[k]);
+  std::copy(owned.begin(), owned.end(), out.ids().begin());
+  std::size_t found = 0;
+  for (std::size_t k = 0; k < owned.size(); ++k) {
+    const std::ptrdiff_t pos = position(k);
+    if (pos < 0 && missing == MissingIds::Error)
+      throw UserError("interface point id " + std::to_string(owned[k]) +
+                      " is owned by this rank but missing from the data sent by the coupler (" +
+                      std::to_string(from.size()) + " points)");
+    found += pos >= 0 ? 1 : 0;
+    for (std::size_t f = 0; f < from.fields().size(); ++f) {
+      const auto c = static_cast<std::size_t>(from.fields()[f].components);
+      const auto dst = out.field(f).begin() + static_cast<std::ptrdiff_t>(k * c);
       if (pos < 0)
-        throw UserError("interface point id " + std::to_string(owned[k]) +
-                        " is owned by this rank but missing from the data sent by the coupler (" +
-                        std::to_string(from.size()) + " points)");
-      std::copy_n(src.begin() + pos * static_cast<std::ptrdiff_t>(c), c,
-                  dst.begin() + static_cast<std::ptrdiff_t>(k * c));
+        std::fill_n(dst, c, 0.0);
+      else
+        std::copy_n(from.field(f).begin() + pos * static_cast<std::ptrdiff_t>(c), c, dst);
     }
   }
+  return found;
+}
+}  // namespace
+
+std::size_t select_by_id(const InterfaceData& from, const IdIndex& index,
+                         std::span<const std::int64_t> owned, InterfaceData& out,
+                         MissingIds missing) {
+  return copy_selected(from, owned, out, missing, [&](std::size_t k) { return index.find(owned[k]); });
+}
+
+void IdSelection::update(std::span<const std::int64_t> from_ids, std::span<const std::int64_t> owned) {
+  if (valid_ && std::equal(from_ids.begin(), from_ids.end(), from_ids_.begin(), from_ids_.end()) &&
+      std::equal(owned.begin(), owned.end(), owned_.begin(), owned_.end()))
+    return;
+  valid_ = false;
+  index_.rebuild(from_ids);
+  from_ids_.assign(from_ids.begin(), from_ids.end());
+  owned_.assign(owned.begin(), owned.end());
+  positions_.resize(owned.size());
+  found_ = 0;
+  for (std::size_t k = 0; k < owned.size(); ++k) {
+    positions_[k] = index_.find(owned[k]);
+    found_ += positions_[k] >= 0 ? 1 : 0;
+  }
+  valid_ = true;
+}
+
+std::size_t select_by_id(const InterfaceData& from, const IdSelection& selection,
+                         std::span<const std::int64_t> owned, InterfaceData& out,
+                         MissingIds missing) {
+  FSI_ASSERT(selection.positions().size() == owned.size());
+  return copy_selected(from, owned, out, missing, [&](std::size_t k) { return selection.positions()[k]; });
 }
 
 ConcatLayout concat_layout(std::span<const std::size_t> counts_per_rank,

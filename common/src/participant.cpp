@@ -51,7 +51,7 @@ struct Participant::Impl {
   v1::Envelope current;
   InterfaceData incoming_all;
   InterfaceData outgoing_all;
-  IdIndex id_index;
+  IdSelection selection;
   std::vector<long long> counts_flags;
   std::vector<std::size_t> counts;
   std::vector<int> mpi_counts, mpi_displs;
@@ -266,11 +266,16 @@ Command Participant::next_command() {
 
 void Participant::receive(InterfaceData& out) { impl_->receive_replicated(out); }
 
-void Participant::receive_owned(std::span<const std::int64_t> owned_ids, InterfaceData& out) {
+std::size_t Participant::receive_owned(std::span<const std::int64_t> owned_ids, InterfaceData& out,
+                                       MissingIds missing) {
   Impl& p = *impl_;
   p.receive_replicated(p.incoming_all);
-  p.id_index.rebuild(p.incoming_all.ids());
-  select_by_id(p.incoming_all, p.id_index, owned_ids, out);
+  p.selection.update(p.incoming_all.ids(), owned_ids);
+  return select_by_id(p.incoming_all, p.selection, owned_ids, out, missing);
+}
+
+std::span<const std::ptrdiff_t> Participant::received_positions() const {
+  return impl_->selection.positions();
 }
 
 void Participant::done(const DoneReport& report, const InterfaceData& local_part) {

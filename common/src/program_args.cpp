@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "fsi/error.hpp"
+#include "fsi/exit_status.hpp"
 
 namespace fsi {
 
@@ -44,13 +45,16 @@ int run_program(int argc, char** argv, const std::function<int(const ProgramArgs
     return body(parse_program_args(argc, argv));
   } catch (const UserError& e) {
     std::cerr << program << ": error: " << e.what() << std::endl;
-    return 1;
+    return exit_code(ExitStatus::UserError);
   } catch (const BlowUpError& e) {
     std::cerr << program << ": blow-up: " << e.what() << std::endl;
-    return 3;
+    return exit_code(ExitStatus::BlowUp);
   } catch (const PeerFailure& e) {
     std::cerr << program << ": peer failure: " << e.what() << std::endl;
-    return 4;
+    return exit_code(ExitStatus::DeadPeer);
+  } catch (const std::exception& e) {
+    std::cerr << program << ": internal error: " << e.what() << std::endl;
+    return exit_code(ExitStatus::Internal);
   }
 }
 

@@ -5,6 +5,7 @@
 #include "coupler/coupler_driver.hpp"
 #include "fsi/bootstrap.hpp"
 #include "fsi/error.hpp"
+#include "fsi/exit_status.hpp"
 #include "fsi/output.hpp"
 
 int main(int argc, char** argv) {
@@ -21,11 +22,14 @@ int main(int argc, char** argv) {
     try {
       return fsi::coupling::run_coupler(scene, args);
     } catch (const fsi::PeerFailure& e) {
-      fsi::exit_without_finalize(std::string("fsi-coupler: peer failure: ") + e.what(), 4);
+      fsi::exit_without_finalize(std::string("fsi-coupler: peer failure: ") + e.what(), fsi::exit_code(fsi::ExitStatus::DeadPeer));
     } catch (const fsi::BlowUpError& e) {
-      fsi::exit_without_finalize(std::string("fsi-coupler: blow-up: ") + e.what(), 3);
+      fsi::exit_without_finalize(std::string("fsi-coupler: blow-up: ") + e.what(), fsi::exit_code(fsi::ExitStatus::BlowUp));
     } catch (const fsi::UserError& e) {
-      fsi::exit_without_finalize(std::string("fsi-coupler: error: ") + e.what(), 1);
+      fsi::exit_without_finalize(std::string("fsi-coupler: error: ") + e.what(), fsi::exit_code(fsi::ExitStatus::UserError));
+    } catch (const std::exception& e) {
+      fsi::exit_without_finalize(std::string("fsi-coupler: internal error: ") + e.what(),
+                                 fsi::exit_code(fsi::ExitStatus::Internal));
     }
   });
 }

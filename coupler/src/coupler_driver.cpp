@@ -15,6 +15,7 @@
 #include "coupler/peer_participant.hpp"
 #include "coupler/phase_plan.hpp"
 #include "fsi/error.hpp"
+#include "fsi/exit_status.hpp"
 #include "fsi/output.hpp"
 #include "fsi/peer_link.hpp"
 #include "fsi/timer.hpp"
@@ -313,7 +314,7 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
                   c.passed() ? "passed" : "FAILED", c.value, c.reference, c.tolerance);
     if (!m.passed()) {
       std::printf("[coupler] verification FAILED (see %s)\n", (out_dir / "metrics.json").c_str());
-      return 2;
+      return exit_code(ExitStatus::VerificationFailed);
     }
   }
   return 0;

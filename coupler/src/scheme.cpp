@@ -52,7 +52,8 @@ CouplingScheme::CouplingScheme(const SchemeSettings& settings, Participant& firs
 
 void CouplingScheme::initialize(double t_start) {
   // Zero-length requests: second's initial data, first's answer to it, second records that.
-  const WindowRequest request{0, t_start, t_start, 0.0, 0, false};
+  fsi::AdvanceCommand request;
+  request.t0 = request.t1 = t_start;
   InterfaceData none;
   none.time = t_start;
   ParticipantWindowStats ignored;
@@ -82,11 +83,16 @@ WindowStats CouplingScheme::run_window(std::int64_t window, double t0, double t1
   stats.first.name = first_.name();
   stats.second.name = second_.name();
   const double span = t1 - t0;
-  const WindowRequest r1{window, t0, t1, max_dt_first > 0.0 ? std::min(max_dt_first, span) : span,
-                         0, implicit()};
-  const WindowRequest r2{window, t0, t1,
-                         max_dt_second > 0.0 ? std::min(max_dt_second, span) : span, 0,
-                         implicit()};
+  const auto request = [&](double max_dt) {
+    fsi::AdvanceCommand r;
+    r.window = std::uint64_t(window);
+    r.t0 = t0;
+    r.t1 = t1;
+    r.max_dt = max_dt > 0.0 ? std::min(max_dt, span) : span;
+    r.implicit = implicit();
+    return r;
+  };
+  const fsi::AdvanceCommand r1 = request(max_dt_first), r2 = request(max_dt_second);
   advance(r1, r2, stats);
   // The reference magnitude of a field is fixed once a window has seen it nonzero.
   for (auto* refs : {&blowup_reference_first_, &blowup_reference_second_})
@@ -111,24 +117,24 @@ std::vector<WindowStats> CouplingScheme::run_to(double t_start, double t_end, do
   return all;
 }
 
-void CouplingScheme::start(Participant& p, const WindowRequest& request, const InterfaceData& in) {
+void CouplingScheme::start(Participant& p, const fsi::AdvanceCommand& request, const InterfaceData& in) {
   p.start_advance(request, in);
 }
 
 void CouplingScheme::finish(Participant& p, InterfaceData& out, ParticipantWindowStats& stats,
-                            const WindowRequest& request, Sender sender) {
-  const WindowResult result = p.finish_advance(out);
+                            const fsi::AdvanceCommand& request, Sender sender) {
+  const fsi::DoneReport result = p.finish_advance(out);
   stats.compute_seconds += result.compute_seconds;
-  stats.substeps = result.substeps;
-  stats.substeps_total += result.substeps;
+  stats.substeps = std::int64_t(result.substeps);
+  stats.substeps_total += std::int64_t(result.substeps);
   stats.suggested_dt = result.suggested_dt;
   check_blowup(out, p.name(), request, sender);
 }
 
 void CouplingScheme::check_blowup(const InterfaceData& data, const std::string& sender_name,
-                                  const WindowRequest& request, Sender sender) {
+                                  const fsi::AdvanceCommand& request, Sender sender) {
   auto& refs = sender == Sender::First ? blowup_reference_first_ : blowup_reference_second_;
-  if (refs.size() != data.fields.size()) refs.assign(data.fields.size(), BlowupReference{});
+  if (refs.size() != data.fields().size()) refs.assign(data.fields().size(), BlowupReference{});
   const auto where = [&] {
     return "coupling blow-up in window " + std::to_string(request.window) + " (t = " +
            fmt(request.t0) + " s to " + fmt(request.t1) + " s), iteration " +
@@ -142,14 +148,15 @@ void CouplingScheme::check_blowup(const InterfaceData& data, const std::string& 
                  "for it): use an implicit scheme (serial-implicit with aitken or iqn-ils) or a "
                  "smaller window.";
   };
-  for (std::size_t f = 0; f < data.fields.size(); ++f) {
-    const auto& field = data.fields[f];
+  for (std::size_t f = 0; f < data.fields().size(); ++f) {
+    const auto& field = data.fields()[f];
+    const auto values = data.field(f);
     double m = 0.0;
-    for (std::size_t i = 0; i < field.values.size(); ++i) {
-      const double v = field.values[i];
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double v = values[i];
       if (!std::isfinite(v)) {
         const std::size_t point = i / std::size_t(std::max(1, field.components));
-        const std::string id = point < data.ids.size() ? std::to_string(data.ids[point]) : "?";
+        const std::string id = point < data.size() ? std::to_string(data.ids()[point]) : "?";
         throw BlowUpError(where() + field.name + "' sent by '" + sender_name +
                           "' is not finite (" + fmt(v) + ") at point id " + id + "." + advice());
       }

@@ -17,7 +17,7 @@ class ExplicitScheme final : public CouplingScheme {
   bool implicit() const override { return false; }
 
  protected:
-  void advance(const WindowRequest& r1, const WindowRequest& r2, WindowStats& stats) override {
+  void advance(const fsi::AdvanceCommand& r1, const fsi::AdvanceCommand& r2, WindowStats& stats) override {
     if (serial_) {
       start(first_, r1, last_second_);
       finish(first_, out_first_, stats.first, r1, Sender::First);

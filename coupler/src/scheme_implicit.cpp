@@ -5,6 +5,8 @@
 // first iteration (so that, e.g., positions and forces weigh alike in Aitken's and IQN-ILS's
 // products; see update_scales); residuals for the convergence criteria are unscaled, per field.
 #include <cmath>
+#include <algorithm>
+#include <span>
 #include <sstream>
 #include <utility>
 
@@ -32,9 +34,9 @@ FieldVerdict judge(const InterfaceData& in, const InterfaceData& out, const Conv
                    Accelerated&& accelerated) {
   FieldVerdict v;
   bool first = true;
-  for (std::size_t f = 0; f < out.fields.size(); ++f) {
-    if (!accelerated(out.fields[f].name)) continue;  // passed through, not iterated on
-    const ResidualNorms r = residual_norms(in.fields[f].values, out.fields[f].values);
+  for (std::size_t f = 0; f < out.fields().size(); ++f) {
+    if (!accelerated(out.fields()[f].name)) continue;  // passed through, not iterated on
+    const ResidualNorms r = residual_norms(in.field(f), out.field(f));
     v.satisfied = v.satisfied && c.satisfied(r);
     if (first || r.relative > v.worst.relative ||
         (r.relative == v.worst.relative && r.absolute > v.worst.absolute)) {
@@ -70,7 +72,7 @@ class ImplicitScheme final : public CouplingScheme {
   bool implicit() const override { return true; }
 
  protected:
-  void advance(const WindowRequest& r1, const WindowRequest& r2, WindowStats& stats) override {
+  void advance(const fsi::AdvanceCommand& r1, const fsi::AdvanceCommand& r2, WindowStats& stats) override {
     const ConvergenceCriteria& crit = settings_.convergence;
     in_second_ = last_second_;  // initial guess: the last accepted values ...
     in_first_ = last_first_;
@@ -82,10 +84,12 @@ class ImplicitScheme final : public CouplingScheme {
     }
     for (int k = 0;; ++k) {
       if (k == 0) check_accelerated_fields();
-      WindowRequest q1 = r1;
-      WindowRequest q2 = r2;
-      q1.iteration = k;
-      q2.iteration = k;
+      q1_ = r1;  // members: no allocation (the commands carry no fields or settings)
+      q2_ = r2;
+      q1_.iteration = std::uint32_t(k);
+      q2_.iteration = std::uint32_t(k);
+      const fsi::AdvanceCommand& q1 = q1_;
+      const fsi::AdvanceCommand& q2 = q2_;
       if (serial_) {
         start(first_, q1, in_second_);
         finish(first_, out_first_, stats.first, q1, Sender::First);
@@ -159,10 +163,10 @@ class ImplicitScheme final : public CouplingScheme {
     std::size_t seg = 0;
     std::size_t offset = 0;
     const auto walk = [&](InterfaceData& in, InterfaceData& out) {
-      for (std::size_t i = 0; i < out.fields.size(); ++i) {
-        if (!accelerated_(out.fields[i].name)) continue;
-        f(seg, offset, in.fields[i].values, out.fields[i].values);
-        offset += out.fields[i].values.size();
+      for (std::size_t i = 0; i < out.fields().size(); ++i) {
+        if (!accelerated_(out.fields()[i].name)) continue;
+        f(seg, offset, in.field(i), out.field(i));
+        offset += out.field(i).size();
         ++seg;
       }
     };
@@ -173,7 +177,7 @@ class ImplicitScheme final : public CouplingScheme {
   void accelerate(int iteration) {
     std::size_t n = 0;
     std::size_t nseg = 0;
-    for_each_segment([&](std::size_t, std::size_t, std::vector<double>&, std::vector<double>& out) {
+    for_each_segment([&](std::size_t, std::size_t, std::span<double>, std::span<double> out) {
       n += out.size();
       ++nseg;
     });
@@ -187,8 +191,8 @@ class ImplicitScheme final : public CouplingScheme {
       largest_rms_.assign(nseg, 0.0);
     }
     if (nseg > 0 && (iteration == 0 || scales_[0] == 0.0)) update_scales(n);
-    for_each_segment([&](std::size_t seg, std::size_t off, std::vector<double>& in,
-                         std::vector<double>& out) {
+    for_each_segment([&](std::size_t seg, std::size_t off, std::span<double> in,
+                         std::span<double> out) {
       const double inv = 1.0 / scales_[seg];
       for (std::size_t i = 0; i < in.size(); ++i) {
         x_[off + i] = in[i] * inv;
@@ -198,8 +202,8 @@ class ImplicitScheme final : public CouplingScheme {
     acceleration_->compute(iteration, x_, h_, next_);
     // New inputs: the outputs (fields not accelerated pass through), accelerated values from
     // next_.
-    for_each_segment([&](std::size_t seg, std::size_t off, std::vector<double>& in,
-                         std::vector<double>& out) {
+    for_each_segment([&](std::size_t seg, std::size_t off, std::span<double> in,
+                         std::span<double> out) {
       (void)out;
       for (std::size_t i = 0; i < in.size(); ++i) in[i] = next_[off + i] * scales_[seg];
     });
@@ -210,21 +214,22 @@ class ImplicitScheme final : public CouplingScheme {
   // Fields that are not accelerated take their latest output as the next input.
   void copy_passed_through(const InterfaceData& out, InterfaceData& in) {
     in.time = out.time;
-    in.ids = out.ids;  // same size (layout checked): no allocation
-    for (std::size_t i = 0; i < out.fields.size(); ++i)
-      if (!accelerated_(out.fields[i].name)) in.fields[i].values = out.fields[i].values;
+    std::copy(out.ids().begin(), out.ids().end(), in.ids().begin());  // same size (layout checked)
+    for (std::size_t i = 0; i < out.fields().size(); ++i)
+      if (!accelerated_(out.fields()[i].name))
+        std::copy(out.field(i).begin(), out.field(i).end(), in.field(i).begin());
   }
 
   // Every name in accelerated_fields must be sent by a participant (a typo would silently
   // leave the data unaccelerated and unchecked).
   void check_accelerated_fields() const {
     for (const auto& name : settings_.accelerated_fields) {
-      const bool found = last_second_.find(name) != nullptr ||
-                         (!serial_ && last_first_.find(name) != nullptr);
+      const bool found = last_second_.field_index(name) >= 0 ||
+                         (!serial_ && last_first_.field_index(name) >= 0);
       if (found) continue;
       std::string have;
       const auto list = [&](const InterfaceData& d) {
-        for (const auto& f : d.fields) have += (have.empty() ? "" : ", ") + f.name;
+        for (const auto& f : d.fields()) have += (have.empty() ? "" : ", ") + f.name;
       };
       list(last_second_);
       if (!serial_) list(last_first_);
@@ -244,8 +249,8 @@ class ImplicitScheme final : public CouplingScheme {
   void update_scales(std::size_t n) {
     bool changed = false;
     if (factor_.size() != n) factor_.assign(n, 1.0);
-    for_each_segment([&](std::size_t seg, std::size_t off, const std::vector<double>&,
-                         const std::vector<double>& out) {
+    for_each_segment([&](std::size_t seg, std::size_t off, std::span<const double>,
+                         std::span<const double> out) {
       double s2 = 0.0;
       for (double v : out) s2 += v * v;
       const double rms = out.empty() ? 0.0 : std::sqrt(s2 / double(out.size()));
@@ -264,11 +269,11 @@ class ImplicitScheme final : public CouplingScheme {
   void extrapolate(const InterfaceData& previous, const InterfaceData& last, double ratio,
                    InterfaceData& guess) const {
     if (!same_layout(previous, last)) return;
-    for (std::size_t f = 0; f < last.fields.size(); ++f) {
-      if (!accelerated_(last.fields[f].name)) continue;
-      const auto& a = previous.fields[f].values;
-      const auto& b = last.fields[f].values;
-      auto& g = guess.fields[f].values;
+    for (std::size_t f = 0; f < last.fields().size(); ++f) {
+      if (!accelerated_(last.fields()[f].name)) continue;
+      const auto a = previous.field(f);
+      const auto b = last.field(f);
+      auto g = guess.field(f);
       for (std::size_t i = 0; i < b.size(); ++i) g[i] = b[i] + ratio * (b[i] - a[i]);
     }
   }
@@ -285,14 +290,14 @@ class ImplicitScheme final : public CouplingScheme {
     std::swap(last_second_, out_second_);
   }
 
-  [[noreturn]] void fail(const WindowRequest& r, const FieldVerdict& vs, const FieldVerdict& vf,
+  [[noreturn]] void fail(const fsi::AdvanceCommand& r, const FieldVerdict& vs, const FieldVerdict& vf,
                          bool layout_ok) const {
     const auto& c = settings_.convergence;
     std::string what;
     const auto describe = [&](const FieldVerdict& v, const InterfaceData& data,
                               const std::string& sender) {
       const std::string field =
-          v.worst_field < data.fields.size() ? data.fields[v.worst_field].name : "?";
+          v.worst_field < data.fields().size() ? data.fields()[v.worst_field].name : "?";
       what += " field '" + field + "' sent by '" + sender + "': relative residual " +
               fmt(v.worst.relative) + " (limit " +
               (c.relative_limit > 0.0 ? fmt(c.relative_limit) : std::string("unused")) +
@@ -328,6 +333,7 @@ class ImplicitScheme final : public CouplingScheme {
   bool serial_;
   std::unique_ptr<Acceleration> acceleration_;
   AcceleratedFields accelerated_;
+  fsi::AdvanceCommand q1_, q2_;           // the current iteration's commands
   InterfaceData in_first_, in_second_;    // inputs of the current iteration
   InterfaceData out_first_, out_second_;  // outputs of the current iteration
   std::vector<double> x_, h_, next_;      // scaled accelerated vectors

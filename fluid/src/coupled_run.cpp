@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "fluid/checkpoint.hpp"
@@ -17,101 +18,60 @@
 #include "fsi/config.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
-#include "fsi/join_run.hpp"
-#include "fsi/participant.hpp"
-#include "fsi/timer.hpp"
+#include "fsi/serve.hpp"
 
 namespace fsi::fluid {
 
 namespace {
 namespace fs = std::filesystem;
 
-class CoupledFluid {
+class CoupledFluid final : public fsi::CoupledSolver {
  public:
-  CoupledFluid(FluidDriver& driver, fsi::Participant& link, std::string name, fs::path out_dir)
-      : driver_(driver),
-        link_(link),
+  CoupledFluid(std::unique_ptr<FluidDriver> driver, std::string name, fs::path out_dir)
+      : owned_driver_(std::move(driver)),
+        driver_(*owned_driver_),
         name_(std::move(name)),
         out_dir_(std::move(out_dir)),
-        sampler_(driver.grid(), driver.config().settings,
-                 {driver.config().bc.periodic(0), driver.config().bc.periodic(1),
-                  driver.config().bc.periodic(2)}) {}
+        sampler_(driver_.grid(), driver_.config().settings,
+                 {driver_.config().bc.periodic(0), driver_.config().bc.periodic(1),
+                  driver_.config().bc.periodic(2)}) {}
 
-  int serve() {
-    for (;;) {
-      const fsi::Command c = link_.next_command();
-      fsi::DoneReport report;
-      const double start = fsi::wall_seconds();
-      switch (c.kind) {
-        case fsi::CommandKind::Advance: {
-          try {
-            advance(c.advance, report);
-          } catch (const fsi::BlowUpError& e) {
-            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::BlowUp);
-            return 3;
-          } catch (const fsi::UserError& e) {
-            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::User);
-            return 1;
-          }
-          report.compute_seconds = fsi::wall_seconds() - start;
-          link_.done(report, out_);
-          break;
-        }
-        case fsi::CommandKind::Checkpoint:
-          write_checkpoint(fs::path(c.directory) / (name_ + ".h5"), driver_.state(), driver_.grid(),
-                           driver_.comm());
-          link_.done(report);
-          break;
-        case fsi::CommandKind::Restore:
-          driver_.prepare(fs::path(c.directory) / (name_ + ".h5"));
-          link_.done(report);
-          break;
-        case fsi::CommandKind::Stop:
-          stop_metrics(report);
-          final_fields();
-          link_.done(report);
-          return 0;
-      }
-    }
+  fsi::InterfaceData& incoming() override { return markers_; }
+  double time() const override { return driver_.state().time; }
+  double stable_dt() const override { return driver_.next_dt(); }
+  double suggested_window() const override { return driver_.next_dt(); }
+  void save() override { saved_ = driver_.state(); }  // same-size vectors: a copy, no allocation
+  void restore() override { driver_.state() = saved_; }
+  void apply_setting(const std::string& key, const std::string& value) override {
+    // schedule phases: none for the fluid yet
+    throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value + ")");
+  }
+
+  void advance(const fsi::Window& w) override {
+    for (std::int64_t k = 0; k < w.substeps; ++k) driver_.advance(w.dt);
+    driver_.state().time = w.command.t1;  // the window edge exactly (no drift from summing dt)
+    sample(w.command);
+    steps_total_ += w.substeps;
+    t_now_ = w.command.t1;
+  }
+  const fsi::InterfaceData& outgoing(const fsi::AdvanceCommand&) override { return out_; }
+  void window_metrics(fsi::MetricMap& m) override { m["max_divergence"] = driver_.diagnostics().max_divergence; }
+
+  void write_checkpoint(const fs::path& dir) override {
+    fsi::fluid::write_checkpoint(dir / (name_ + ".h5"), driver_.state(), driver_.grid(), driver_.comm());
+  }
+  void read_checkpoint(const fs::path& dir) override { driver_.prepare(dir / (name_ + ".h5")); }
+  void finish(fsi::MetricMap& m) override {
+    stop_metrics(m);
+    final_fields();
+    int rank = 0;
+    MPI_Comm_rank(driver_.comm(), &rank);
+    if (rank == 0)
+      std::cout << "fsi-fluid: " << driver_.state().step << " steps to t = " << driver_.state().time
+                << " s, " << driver_.step_seconds() << " s in steps" << std::endl;
   }
 
  private:
-  void advance(const fsi::AdvanceCommand& a, fsi::DoneReport& report) {
-    FluidState& s = driver_.state();
-    if (a.must_save()) saved_ = s;  // same-size vectors: a copy, no allocation
-    if (a.must_restore()) s = saved_;
-    link_.receive(markers_);
-    for (const auto& [key, value] : a.settings)  // schedule phases: none for the fluid yet
-      throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value +
-                           ")");
-    const double span = a.t1 - a.t0;
-    if (std::abs(s.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)) + 1e-12 * span)
-      throw fsi::UserError("the fluid is at t = " + std::to_string(s.time) + " s but window " +
-                           std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) +
-                           " s");
-    // The step count is fixed at iteration 0, so every implicit iteration repeats the same steps.
-    if (a.window != plan_window_ || a.iteration == 0) {
-      double limit = driver_.next_dt();
-      if (!(limit > 0.0)) limit = span;
-      if (a.max_dt > 0.0) limit = std::min(limit, a.max_dt);
-      plan_steps_ = span > 0.0 ? std::max<std::int64_t>(
-                                     1, std::int64_t(std::ceil(span / limit * (1.0 - 1e-12))))
-                               : 0;
-      plan_window_ = a.window;
-    }
-    const double h = plan_steps_ > 0 ? span / double(plan_steps_) : 0.0;
-    for (std::int64_t k = 0; k < plan_steps_; ++k) driver_.advance(h);
-    s.time = a.t1;  // the window edge exactly (no drift from summing h)
-    sample(a);
-    steps_total_ += plan_steps_;
-    t_now_ = a.t1;
-    report.window = a.window;
-    report.iteration = a.iteration;
-    report.substeps = std::uint64_t(plan_steps_);
-    report.suggested_dt = driver_.next_dt();
-    report.metrics["max_divergence"] = driver_.diagnostics().max_divergence;
-  }
-
   // Tractions at the markers inside this rank's block, in the order of send_fields.
   void sample(const fsi::AdvanceCommand& a) {
     if (out_.fields() != a.send_fields) out_.set_fields(a.send_fields);
@@ -154,20 +114,20 @@ class CoupledFluid {
     markers_last_ = n;
   }
 
-  void stop_metrics(fsi::DoneReport& report) {
+  void stop_metrics(fsi::MetricMap& metrics) {
     std::array<double, 3> f{};
     MPI_Allreduce(force_.data(), f.data(), 3, MPI_DOUBLE, MPI_SUM, driver_.comm());
     const auto& d = driver_.diagnostics();
-    report.metrics["force_x"] = f[0];
-    report.metrics["force_y"] = f[1];
-    report.metrics["force_z"] = f[2];
-    report.metrics["markers"] = double(markers_last_);
-    report.metrics["steps_total"] = double(steps_total_);
-    report.metrics["t_final"] = t_now_;
-    report.metrics["max_divergence"] = d.max_divergence;
-    report.metrics["kinetic_energy"] = d.kinetic_energy;
-    report.metrics["flow_rate"] = d.flow_rate;
-    report.metrics["step_seconds"] = driver_.step_seconds();
+    metrics["force_x"] = f[0];
+    metrics["force_y"] = f[1];
+    metrics["force_z"] = f[2];
+    metrics["markers"] = double(markers_last_);
+    metrics["steps_total"] = double(steps_total_);
+    metrics["t_final"] = t_now_;
+    metrics["max_divergence"] = d.max_divergence;
+    metrics["kinetic_energy"] = d.kinetic_energy;
+    metrics["flow_rate"] = d.flow_rate;
+    metrics["step_seconds"] = driver_.step_seconds();
   }
 
   // output.fields_every = 0 means "only at the end", as in a standalone run (the driver writes the
@@ -178,15 +138,14 @@ class CoupledFluid {
     fields.write(driver_.state());
   }
 
+  std::unique_ptr<FluidDriver> owned_driver_;
   FluidDriver& driver_;
-  fsi::Participant& link_;
   std::string name_;
   fs::path out_dir_;
   TractionSampler sampler_;
   FluidState saved_;
   fsi::InterfaceData markers_, out_;
-  std::uint64_t plan_window_ = ~0ull;
-  std::int64_t plan_steps_ = 0, steps_total_ = 0;
+  std::int64_t steps_total_ = 0;
   std::size_t markers_last_ = 0;
   double t_now_ = 0.0;
   std::array<double, 3> force_{};  // N, Σ t A over this rank's markers of the last window
@@ -215,23 +174,13 @@ int coupled_main(const fsi::ProgramArgs& args) {
   // Checkpoints are the coupler's business (Checkpoint/Restore commands).
   config.checkpoint_every = 0;
   config.checkpoint_on_stop = false;
-  int argc = 0;
-  char** argv = nullptr;
-  fsi::MpiSession mpi(argc, argv);
-  try {
-    auto link = fsi::join_coupled_run(args, scene, name, "fluid", {"implicit", "checkpoint", "adaptive-dt"});
-    const fs::path out = fs::path(args.out_dir) / name;
-    FluidDriver driver(config, link.comm(), out);
-    driver.prepare();
-    CoupledFluid fluid(driver, link, name, out);
-    const int code = fluid.serve();
-    if (link.rank() == 0 && code == 0)
-      std::cout << "fsi-fluid: " << driver.state().step << " steps to t = " << driver.state().time
-                << " s, " << driver.step_seconds() << " s in steps" << std::endl;
-    return code;
-  } catch (const fsi::PeerFailure& e) {
-    fsi::exit_without_finalize("fsi-fluid " + name + ": peer failure: " + e.what(), 4);
-  }
+  const fs::path out = fs::path(args.out_dir) / name;
+  return fsi::run_participant(args, scene, {name, "fluid", {"implicit", "checkpoint", "adaptive-dt"}},
+                              [&](fsi::Participant& link) {
+                                auto driver = std::make_unique<FluidDriver>(config, link.comm(), out);
+                                driver->prepare();
+                                return std::make_unique<CoupledFluid>(std::move(driver), name, out);
+                              });
 }
 
 }  // namespace fsi::fluid

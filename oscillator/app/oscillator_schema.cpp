@@ -26,9 +26,9 @@ fsi::config::Schema oscillator_schema(const std::string& name) {
   };
 }
 
-coupling::OscillatorParams oscillator_params(const fsi::config::Scene& scene) {
+OscillatorParams oscillator_params(const fsi::config::Scene& scene) {
   const auto t = scene.table("oscillator");
-  coupling::OscillatorParams p;
+  OscillatorParams p;
   p.m1 = t.real("m1");
   p.m2 = t.real("m2");
   p.k1 = t.real("k1");

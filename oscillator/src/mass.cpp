@@ -4,13 +4,14 @@
 
 #include <array>
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 
 #include "fsi/error.hpp"
 
 namespace fsi::oscillator {
 
-OscillatorMass::OscillatorMass(const coupling::OscillatorParams& params, int which)
+OscillatorMass::OscillatorMass(const OscillatorParams& params, int which)
     : p_(params), which_(which) {
   if (which != 1 && which != 2)
     throw UserError("oscillator: mass must be 1 or 2 (got " + std::to_string(which) + ")");
@@ -44,84 +45,67 @@ void OscillatorMass::step(double dt, double f_next) {
   state_.a = a1;
 }
 
-double OscillatorMass::advance(const coupling::WindowRequest& request,
-                               std::optional<double> received) {
+double OscillatorMass::advance(const fsi::Window& window, std::optional<double> received) {
+  const fsi::AdvanceCommand& request = window.command;
   // (built only on error: no allocation per window)
   const auto who = [&] { return "oscillator mass " + std::to_string(which_); };
-  if (request.t1 == request.t0) {  // initialisation: record, do not step
-    substeps_last_ = 0;
+  if (window.substeps == 0) {  // initialisation (t1 == t0): record, do not step
     if (received) {
-      partner_last_ = *received;
-      has_partner_last_ = true;
+      state_.partner_last = *received;
+      state_.has_partner_last = true;
       // Consistent initial acceleration m a = f(partner) - k x.
-      state_.a = (load_from_partner(partner_last_) - own_stiffness() * state_.x) / mass();
+      state_.a = (load_from_partner(state_.partner_last) - own_stiffness() * state_.x) / mass();
     }
-    if (which_ == 2 && !has_partner_last_)
+    if (which_ == 2 && !state_.has_partner_last)
       throw UserError(who() + ": the force on mass 1 needs mass 1's position; it was not sent");
-    return output(partner_last_);
+    return output(state_.partner_last);
   }
-  if (!(request.t1 > request.t0)) throw UserError(who() + ": window with t1 < t0");
   if (!received)
     throw UserError(who() + ": Advance for window " + std::to_string(request.window) +
-                    " carried no partner value (field '" +
-                    (which_ == 1 ? force_field : position_field) + "')");
-  if (request.iteration == 0) {
-    // A new window: the previous one was accepted; its last received value is the partner's
-    // value at t0.
-    state_.partner_t0 = has_partner_last_ ? partner_last_ : *received;
-    if (!state_.has_partner_t0 && !has_partner_last_)
-      state_.a = (load_from_partner(state_.partner_t0) - own_stiffness() * state_.x) / mass();
-    state_.has_partner_t0 = true;
-    if (request.implicit) saved_ = state_;
-    window_last_ = request.window;
-  } else {
-    if (!request.implicit || window_last_ != request.window)
-      throw UserError(who() + ": iteration " + std::to_string(request.iteration) + " of window " +
-                      std::to_string(request.window) +
-                      " without iteration 0 of an implicit window before it");
-    state_ = saved_;
-  }
-  partner_last_ = *received;
-  has_partner_last_ = true;
+                    " carried no partner value (field '" + receives() + "')");
+  // The window starts here (every iteration of an implicit window starts from the state
+  // save_state() took before the first): the last value received in the previous window is
+  // the partner's value at t0.
+  state_.partner_t0 = state_.has_partner_last ? state_.partner_last : *received;
+  if (!state_.has_partner_t0 && !state_.has_partner_last)
+    state_.a = (load_from_partner(state_.partner_t0) - own_stiffness() * state_.x) / mass();
+  state_.has_partner_t0 = true;
+  state_.partner_last = *received;
+  state_.has_partner_last = true;
 
-  const double span = request.t1 - request.t0;
-  const double max_dt = request.max_dt > 0.0 ? request.max_dt : span;
-  // Equal substeps, k = ceil(span / max_dt) (a relative slack of 1e-12 absorbs round-off).
-  const auto k = std::int64_t(std::max(1.0, std::ceil(span / max_dt * (1.0 - 1e-12))));
-  const double dt = span / double(k);
+  const std::int64_t k = window.substeps;
+  const double dt = window.dt;
   const double p0 = state_.partner_t0;
-  const double p1 = partner_last_;
+  const double p1 = state_.partner_last;
   for (std::int64_t s = 1; s <= k; ++s) {
     const double tau = double(s) / double(k);
     step(dt, load_from_partner(p0 + tau * (p1 - p0)));
   }
-  substeps_last_ = k;
   substeps_total_ += k;
+  state_.t = request.t1;  // the window edge exactly
   return output(p1);
 }
 
 namespace {
-constexpr std::size_t kWords = 17;
+constexpr std::size_t kStateWords = 8;
+constexpr std::size_t kWords = 2 + 2 * kStateWords;
+
+void put(std::array<double, kWords>& w, std::size_t at, double t, double x, double v, double a, double p0,
+         bool has_p0, double last, bool has_last) {
+  const std::array<double, kStateWords> s = {t, x, v, a, p0, has_p0 ? 1.0 : 0.0, last, has_last ? 1.0 : 0.0};
+  std::copy(s.begin(), s.end(), w.begin() + std::ptrdiff_t(at));
 }
+}  // namespace
 
 std::string OscillatorMass::save() const {
-  const std::array<double, kWords> w = {double(which_),
-                                        state_.x,
-                                        state_.v,
-                                        state_.a,
-                                        state_.partner_t0,
-                                        state_.has_partner_t0 ? 1.0 : 0.0,
-                                        saved_.x,
-                                        saved_.v,
-                                        saved_.a,
-                                        saved_.partner_t0,
-                                        saved_.has_partner_t0 ? 1.0 : 0.0,
-                                        partner_last_,
-                                        has_partner_last_ ? 1.0 : 0.0,
-                                        double(window_last_),
-                                        double(substeps_last_),
-                                        double(substeps_total_),
-                                        0.0};
+  std::array<double, kWords> w{};
+  w[0] = double(which_);
+  put(w, 1, state_.t, state_.x, state_.v, state_.a, state_.partner_t0, state_.has_partner_t0, state_.partner_last,
+      state_.has_partner_last);
+  put(w, 1 + kStateWords, saved_.t, saved_.x, saved_.v, saved_.a, saved_.partner_t0, saved_.has_partner_t0,
+      saved_.partner_last, saved_.has_partner_last);
+  const std::int64_t total = substeps_total_;
+  std::memcpy(&w[kWords - 1], &total, sizeof total);
   std::string out(sizeof(w), '\0');
   std::memcpy(out.data(), w.data(), sizeof(w));
   return out;
@@ -132,13 +116,12 @@ void OscillatorMass::load(const std::string& bytes) {
   if (bytes.size() != sizeof(w)) throw UserError("oscillator: checkpoint state has the wrong size");
   std::memcpy(w.data(), bytes.data(), sizeof(w));
   if (int(w[0]) != which_) throw UserError("oscillator: checkpoint is of the other mass");
-  state_ = {w[1], w[2], w[3], w[4], w[5] != 0.0};
-  saved_ = {w[6], w[7], w[8], w[9], w[10] != 0.0};
-  partner_last_ = w[11];
-  has_partner_last_ = w[12] != 0.0;
-  window_last_ = std::int64_t(w[13]);
-  substeps_last_ = std::int64_t(w[14]);
-  substeps_total_ = std::int64_t(w[15]);
+  const auto get = [&](std::size_t at) {
+    return State{w[at], w[at + 1], w[at + 2], w[at + 3], w[at + 4], w[at + 5] != 0.0, w[at + 6], w[at + 7] != 0.0};
+  };
+  state_ = get(1);
+  saved_ = get(1 + kStateWords);
+  std::memcpy(&substeps_total_, &w[kWords - 1], sizeof substeps_total_);
 }
 
 }  // namespace fsi::oscillator

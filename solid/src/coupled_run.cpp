@@ -10,14 +10,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "fsi/bootstrap.hpp"
 #include "fsi/config.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
-#include "fsi/join_run.hpp"
-#include "fsi/participant.hpp"
+#include "fsi/serve.hpp"
 #include "fsi/program_args.hpp"
 #include "fsi/solid/checkpoint.hpp"
 #include "fsi/solid/integrator.hpp"
@@ -33,107 +34,84 @@ namespace fsi::solid {
 namespace {
 namespace fs = std::filesystem;
 
-class CoupledSolid {
+class CoupledSolid final : public fsi::CoupledSolver {
  public:
-  CoupledSolid(SolidSolver& solver, fsi::Participant& link, std::string name, fs::path out)
-      : solver_(solver),
-        m_(solver.model()),
-        link_(link),
+  CoupledSolid(std::unique_ptr<SolidSolver> solver, MPI_Comm comm, std::string name, fs::path out)
+      : owned_solver_(std::move(solver)),
+        solver_(*owned_solver_),
+        m_(solver_.model()),
+        comm_(comm),
         name_(std::move(name)),
         out_(std::move(out)),
         dt_own_(m_.dt) {
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
     solver_.markers();
   }
 
-  int serve() {
-    for (;;) {
-      const fsi::Command c = link_.next_command();
-      fsi::DoneReport report;
-      const double start = fsi::wall_seconds();
-      switch (c.kind) {
-        case fsi::CommandKind::Advance:
-          try {
-            advance(c.advance, report);
-          } catch (const fsi::BlowUpError& e) {
-            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::BlowUp);
-            return 3;
-          } catch (const fsi::UserError& e) {
-            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::User);
-            return 1;
-          }
-          report.compute_seconds = fsi::wall_seconds() - start;
-          link_.done(report, out_part_);
-          break;
-        case fsi::CommandKind::Checkpoint:
-          write_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
-          write_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
-          link_.done(report);
-          break;
-        case fsi::CommandKind::Restore:
-          read_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
-          read_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
-          solver_.integrator().compute_forces();
-          solver_.markers();
-          link_.done(report);
-          break;
-        case fsi::CommandKind::Stop:
-          finish(report);
-          link_.done(report);
-          return 0;
-      }
-    }
+  // Tractions by marker id: each rank those of its own markers (zeros for a marker the fluid
+  // did not see, e.g. new crack surface or the first window).
+  fsi::InterfaceData& incoming() override { return loads_; }
+  bool by_id() const override { return true; }
+  std::span<const std::int64_t> owned_ids() override { return solver_.markers().id; }
+  double time() const override { return m_.time; }
+  double stable_dt() const override { return dt_own_; }
+  // suggested_window() = 0: the solid sub-cycles inside any window
+
+  void save() override {
+    solver_.save_state(saved_);
+    impulse_saved_ = impulse_;
+  }
+  void restore() override {
+    solver_.restore_state(saved_);
+    impulse_ = impulse_saved_;
   }
 
- private:
-  void advance(const fsi::AdvanceCommand& a, fsi::DoneReport& report) {
-    if (a.must_save()) {
-      solver_.save_state(saved_);
-      impulse_saved_ = impulse_;
-    }
-    if (a.must_restore()) {
-      solver_.restore_state(saved_);
-      impulse_ = impulse_saved_;
-    }
-    link_.receive(loads_);
-    apply_settings(a);
-    if (std::abs(m_.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)))
-      throw fsi::UserError("the solid is at t = " + std::to_string(m_.time) + " s but window " +
-                           std::to_string(a.window) + " starts at t0 = " + std::to_string(a.t0) +
-                           " s");
+  // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false.
+  void apply_setting(const std::string& key, const std::string& value) override {
+    if (key != "breaking")
+      throw fsi::UserError("fsi-solid knows the phase setting \"breaking\" (true|false), not \"" + key + "\"");
+    if (value != "true" && value != "false")
+      throw fsi::UserError("phase setting solid.breaking must be true or false, got \"" + value + "\"");
+    solver_.set_breaking(value == "true");
+  }
+
+  void advance(const fsi::Window& w) override {
+    const fsi::AdvanceCommand& a = w.command;
     m_.time = a.t0;
-    apply_loads();
-    m_.dt = a.max_dt > 0.0 ? std::min(dt_own_, a.max_dt) : dt_own_;
+    apply_loads(w.received);
+    m_.dt = w.limit;  // the integrator takes w.substeps equal steps to t1 with this limit
     const long steps = solver_.advance(a.t1);
     for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
     m_.dt = dt_own_;
+    if (a.t1 > a.t0 && steps != w.substeps)
+      throw std::logic_error("fsi-solid took " + std::to_string(steps) + " substeps, the window rule " +
+                             std::to_string(w.substeps));
     substeps_total_ += steps;
     // A rebuilt marker set (bonds broke) no longer matches the tractions stored per marker.
     const std::uint64_t epoch = solver_.markers().epoch;
     if (epoch != loads_epoch_) std::fill(traction_.begin(), traction_.end(), 0.0);
     traction_.resize(3 * solver_.markers().size());
     fill_markers(a);
-    report.window = a.window;
-    report.iteration = a.iteration;
-    report.substeps = std::uint64_t(steps);
-    report.suggested_dt = 0.0;  // the solid sub-cycles inside any window
   }
+  const fsi::InterfaceData& outgoing(const fsi::AdvanceCommand&) override { return out_part_; }
 
-  // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false.
-  void apply_settings(const fsi::AdvanceCommand& a) {
-    for (const auto& [key, value] : a.settings) {
-      if (key != "breaking")
-        throw fsi::UserError("fsi-solid knows the phase setting \"breaking\" (true|false), not \"" +
-                             key + "\"");
-      if (value != "true" && value != "false")
-        throw fsi::UserError("phase setting solid.breaking must be true or false, got \"" + value +
-                             "\"");
-      solver_.set_breaking(value == "true");
-    }
+  void write_checkpoint(const fs::path& dir) override {
+    fsi::solid::write_checkpoint(m_, dir / (name_ + ".bin"));
+    write_impulse(dir / (name_ + "_impulse.txt"));
   }
+  void read_checkpoint(const fs::path& dir) override {
+    fsi::solid::read_checkpoint(m_, dir / (name_ + ".bin"));
+    read_impulse(dir / (name_ + "_impulse.txt"));
+    solver_.integrator().compute_forces();
+    solver_.markers();
+  }
+  void finish(fsi::MetricMap& metrics) override { finish_impl(metrics); }
 
-  // Tractions by id onto this rank's markers (none for a marker the fluid did not see); the
-  // solver turns them into F_h = t A_h / V_h on the marker particles.
-  void apply_loads() {
+ private:
+  // The received tractions (loads_, in the order of this rank's markers) -> F_h = t A_h / V_h
+  // on the marker particles (by the solver).
+  void apply_loads(std::size_t received) {
     const SurfaceMarkers& mk = solver_.markers();
     loads_epoch_ = mk.epoch;
     const std::size_t nm = mk.size();
@@ -142,34 +120,19 @@ class CoupledSolid {
     tz_.assign(nm, 0.0);
     traction_.resize(3 * nm);  // capacity kept across windows
     std::fill(traction_.begin(), traction_.end(), 0.0);
-    loaded_ = 0;
+    loaded_ = received;
     force_ = {0.0, 0.0, 0.0};
-    if (loads_.size() > 0) {
-      const auto t = loads_.field("traction");
-      if (loads_.fields()[std::size_t(loads_.field_index("traction"))].components != 3)
+    if (received > 0) {
+      const int ti = loads_.field_index("traction");
+      if (ti < 0 || loads_.fields()[std::size_t(ti)].components != 3)
         throw fsi::UserError("fsi-solid expects \"traction:3\" from its partner");
-      // Where each marker's entry sits in the incoming set: looked up again only when the
-      // incoming ids or the marker set changed (no hashing, no allocation in steady windows).
-      const auto ids = loads_.ids();
-      if (mk.epoch != lookup_epoch_ ||
-          !std::equal(ids.begin(), ids.end(), lookup_ids_.begin(), lookup_ids_.end())) {
-        index_.rebuild(ids);
-        lookup_ids_.assign(ids.begin(), ids.end());
-        lookup_.resize(nm);
-        for (std::size_t k = 0; k < nm; ++k) lookup_[k] = index_.find(mk.id[k]);
-        lookup_epoch_ = mk.epoch;
-      }
+      const auto t = loads_.field(std::size_t(ti));
       for (std::size_t k = 0; k < nm; ++k) {
-        const std::ptrdiff_t pos = lookup_[k];
-        if (pos < 0) continue;
-        const auto p = std::size_t(pos);
-        for (int c = 0; c < 3; ++c) traction_[3 * k + std::size_t(c)] = t[3 * p + std::size_t(c)];
-        tx_[k] = t[3 * p];
-        ty_[k] = t[3 * p + 1];
-        tz_[k] = t[3 * p + 2];
-        for (int c = 0; c < 3; ++c)
-          force_[std::size_t(c)] += t[3 * p + std::size_t(c)] * mk.area[k];
-        ++loaded_;
+        for (int c = 0; c < 3; ++c) traction_[3 * k + std::size_t(c)] = t[3 * k + std::size_t(c)];
+        tx_[k] = t[3 * k];
+        ty_[k] = t[3 * k + 1];
+        tz_[k] = t[3 * k + 2];
+        for (int c = 0; c < 3; ++c) force_[std::size_t(c)] += t[3 * k + std::size_t(c)] * mk.area[k];
       }
     }
     solver_.set_marker_tractions(tx_, ty_, tz_);
@@ -204,7 +167,7 @@ class CoupledSolid {
     }
   }
 
-  void finish(fsi::DoneReport& report) {
+  void finish_impl(fsi::MetricMap& metrics) {
     // Force of the last window's tractions, max displacement, particles and the interface file.
     const SurfaceMarkers& mk = solver_.markers();
     const std::array<double, 4> local{force_[0], force_[1], force_[2], double(loaded_)};
@@ -219,10 +182,10 @@ class CoupledSolid {
     MPI_Allreduce(&dmax, &gmax, 1, MPI_DOUBLE, MPI_MAX, m_.comm);
     unsigned long long nm = mk.size(), gm = 0;
     MPI_Allreduce(&nm, &gm, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, m_.comm);
-    report.metrics["force_x"] = sum[0];
-    report.metrics["force_y"] = sum[1];
-    report.metrics["force_z"] = sum[2];
-    report.metrics["markers_loaded"] = sum[3];
+    metrics["force_x"] = sum[0];
+    metrics["force_y"] = sum[1];
+    metrics["force_z"] = sum[2];
+    metrics["markers_loaded"] = sum[3];
     // Momentum balance: the coupling forces are the only external ones on free particles.
     std::array<double, 6> pi{impulse_[0], impulse_[1], impulse_[2], 0.0, 0.0, 0.0};
     const double mass = m_.material.density * m_.volume;
@@ -235,15 +198,15 @@ class CoupledSolid {
     MPI_Allreduce(pi.data(), gpi.data(), 6, MPI_DOUBLE, MPI_SUM, m_.comm);
     for (int c = 0; c < 3; ++c) {
       const std::string axis(1, char('x' + c));
-      report.metrics["impulse_" + axis] = gpi[std::size_t(c)];
-      report.metrics["momentum_" + axis] = gpi[std::size_t(c) + 3];
+      metrics["impulse_" + axis] = gpi[std::size_t(c)];
+      metrics["momentum_" + axis] = gpi[std::size_t(c) + 3];
     }
-    report.metrics["markers"] = double(gm);
-    report.metrics["max_displacement"] = gmax;
-    report.metrics["broken_bonds"] = double(m_.global_broken_bonds());
-    report.metrics["substeps_total"] = double(substeps_total_);
-    report.metrics["t_final"] = m_.time;
-    if (link_.rank() == 0) fs::create_directories(out_);
+    metrics["markers"] = double(gm);
+    metrics["max_displacement"] = gmax;
+    metrics["broken_bonds"] = double(m_.global_broken_bonds());
+    metrics["substeps_total"] = double(substeps_total_);
+    metrics["t_final"] = m_.time;
+    if (rank_ == 0) fs::create_directories(out_);
     MPI_Barrier(m_.comm);
     ParticleOutput output(m_, out_);
     output.write();
@@ -253,10 +216,10 @@ class CoupledSolid {
   // The accumulated coupling impulse of this rank (hex floats: exact) next to the checkpoint.
   void write_impulse(const fs::path& file) const {
     std::array<double, 3> all{};
-    std::vector<double> parts(3 * std::size_t(link_.size()));
+    std::vector<double> parts(3 * std::size_t(size_));
     MPI_Gather(impulse_.data(), 3, MPI_DOUBLE, parts.data(), 3, MPI_DOUBLE, 0, m_.comm);
-    if (link_.rank() != 0) return;
-    for (int r = 0; r < link_.size(); ++r)
+    if (rank_ != 0) return;
+    for (int r = 0; r < size_; ++r)
       for (int c = 0; c < 3; ++c) all[std::size_t(c)] += parts[3 * std::size_t(r) + std::size_t(c)];
     char text[128];
     std::snprintf(text, sizeof text, "%a %a %a\n", all[0], all[1], all[2]);
@@ -265,7 +228,7 @@ class CoupledSolid {
   // Restored impulse goes to rank 0 (only the sum over ranks is reported).
   void read_impulse(const fs::path& file) {
     impulse_ = {0.0, 0.0, 0.0};
-    if (link_.rank() != 0) return;
+    if (rank_ != 0) return;
     std::ifstream in(file);
     std::string v[3];
     if (!(in >> v[0] >> v[1] >> v[2])) throw fsi::UserError("cannot read " + file.string());
@@ -275,7 +238,7 @@ class CoupledSolid {
   // One CSV per rank: the owned markers with the tractions they received in the last window.
   void write_interface() {
     const SurfaceMarkers& mk = solver_.markers();
-    std::ofstream f(out_ / ("interface_r" + std::to_string(link_.rank()) + ".csv"));
+    std::ofstream f(out_ / ("interface_r" + std::to_string(rank_) + ".csv"));
     f.precision(17);
     f << "id,x,y,z,nx,ny,nz,area,tx,ty,tz\n";
     for (std::size_t k = 0; k < mk.size(); ++k) {
@@ -287,19 +250,17 @@ class CoupledSolid {
     if (!f) throw fsi::UserError("cannot write " + (out_ / "interface.csv").string());
   }
 
+  std::unique_ptr<SolidSolver> owned_solver_;
   SolidSolver& solver_;
   SolidModel& m_;
-  fsi::Participant& link_;
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
   std::string name_;
   fs::path out_;
   double dt_own_;             // s, the model's own step (stable limit × safety, or the scene's)
   SolidSolver::State saved_;  // state at the start of an implicit window
   std::uint64_t loads_epoch_ = 0;  // marker-set epoch the stored tractions belong to
   fsi::InterfaceData loads_, out_part_;
-  fsi::IdIndex index_;
-  std::vector<std::int64_t> lookup_ids_;  // incoming ids the lookup was built for
-  std::vector<std::ptrdiff_t> lookup_;    // per marker: position in the incoming set, or -1
-  std::uint64_t lookup_epoch_ = 0;        // marker-set epoch of the lookup
   std::vector<double> tx_, ty_, tz_;      // Pa, traction per marker of this window
   std::vector<double> traction_;          // Pa, last received traction per marker (3 per marker)
   std::array<double, 3> force_{};         // N, Σ t A over the owned markers of the last window
@@ -318,20 +279,15 @@ int serve(const fsi::ProgramArgs& args) {
     return 0;
   }
   const std::string name = args.name.empty() ? "solid" : args.name;
-  int argc = 0;
-  char** argv = nullptr;
-  fsi::MpiSession mpi(argc, argv);
-  try {
-    auto link = fsi::join_coupled_run(args, scene, name, "solid", {"implicit", "checkpoint", "by-id"});
-    SolidSolver solver(params, link.comm());
-    CoupledSolid solid(solver, link, name, fs::path(args.out_dir) / name);
-    if (link.rank() == 0)
-      std::cout << "fsi-solid: coupled, " << solver.model().lattice.size()
-                << " particles, dt = " << solver.dt() << " s" << std::endl;
-    return solid.serve();
-  } catch (const fsi::PeerFailure& e) {
-    fsi::exit_without_finalize("fsi-solid " + name + ": peer failure: " + e.what(), 4);
-  }
+  return fsi::run_participant(args, scene, {name, "solid", {"implicit", "checkpoint", "by-id"}},
+                              [&](fsi::Participant& link) {
+                                auto solver = std::make_unique<SolidSolver>(params, link.comm());
+                                if (link.rank() == 0)
+                                  std::cout << "fsi-solid: coupled, " << solver->model().lattice.size()
+                                            << " particles, dt = " << solver->dt() << " s" << std::endl;
+                                return std::make_unique<CoupledSolid>(std::move(solver), link.comm(), name,
+                                                                      fs::path(args.out_dir) / name);
+                              });
 }
 
 }  // namespace

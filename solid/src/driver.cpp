@@ -1,4 +1,5 @@
 #include "fsi/solid/driver.hpp"
+#include "fsi/exit_status.hpp"
 #include "fsi/program_args.hpp"
 
 #include <algorithm>
@@ -121,13 +122,13 @@ int run_main(int argc, char** argv, MPI_Comm comm) {
     return 0;
   } catch (const UserError& e) {
     if (rank == 0) std::cerr << "fsi-solid: error: " << e.what() << "\n";
-    return 1;
+    return exit_code(ExitStatus::UserError);
   } catch (const BlowUpError& e) {
     std::cerr << "fsi-solid: " << e.what() << "\n";
-    return 2;
+    return exit_code(ExitStatus::BlowUp);
   } catch (const std::exception& e) {
     std::cerr << "fsi-solid: internal error: " << e.what() << "\n";
-    return 3;
+    return exit_code(ExitStatus::Internal);
   }
 }
 

@@ -14,12 +14,13 @@
 #include <optional>
 #include <string>
 
+#include "fsi/exit_status.hpp"
 #include "fsi/v1/control.pb.h"
 
 namespace fsi {
 
 // Exit status of a process ended by the watchdog (a peer died while we were in MPI with it).
-inline constexpr int kPeerLostExitCode = 75;
+inline constexpr int kPeerLostExitCode = exit_code(ExitStatus::DeadPeer);
 
 struct ChannelOptions {
   double heartbeat_interval_s = 1.0;

@@ -74,11 +74,41 @@ class IdIndex {
   std::unordered_map<std::int64_t, std::ptrdiff_t> position_;
 };
 
+// What select_by_id does with an owned id that the point set does not contain.
+enum class MissingIds {
+  Error,  // throw UserError naming the id
+  Zero,   // leave the entry at zero (the caller reads the count, or IdSelection::positions)
+};
+
 // Copies into `out` (resized to owned.size(), same fields as `from`, same time) the entries of
-// `from` for the ids in `owned`, in the order of `owned`. Throws UserError naming the first id
-// that `from` does not contain. `index` must have been rebuilt from from.ids().
-void select_by_id(const InterfaceData& from, const IdIndex& index,
-                  std::span<const std::int64_t> owned, InterfaceData& out);
+// `from` for the ids in `owned`, in the order of `owned`; returns how many were found.
+// `index` must have been rebuilt from from.ids().
+std::size_t select_by_id(const InterfaceData& from, const IdIndex& index,
+                         std::span<const std::int64_t> owned, InterfaceData& out,
+                         MissingIds missing = MissingIds::Error);
+
+// The positions of a rank's owned ids in an incoming point set, looked up again only when the
+// incoming ids or the owned ids changed since the last update (no hashing, no allocation in
+// steady windows).
+class IdSelection {
+ public:
+  void update(std::span<const std::int64_t> from_ids, std::span<const std::int64_t> owned);
+  // Per owned id (order of `owned`): its position in the incoming set, or -1.
+  std::span<const std::ptrdiff_t> positions() const { return positions_; }
+  std::size_t found() const { return found_; }
+
+ private:
+  IdIndex index_;
+  std::vector<std::int64_t> from_ids_, owned_;
+  std::vector<std::ptrdiff_t> positions_;
+  std::size_t found_ = 0;
+  bool valid_ = false;
+};
+
+// As above with the positions of `selection` (updated for from.ids() and `owned`).
+std::size_t select_by_id(const InterfaceData& from, const IdSelection& selection,
+                         std::span<const std::int64_t> owned, InterfaceData& out,
+                         MissingIds missing = MissingIds::Error);
 
 // Layout of a concatenation of per-rank parts (rank order) in one field-major buffer: for each
 // field f and rank r, the part's values of f start at field_offset[f] + point_offset[r] *

@@ -1,5 +1,7 @@
 #pragma once
 // The participant side of the runtime: what a solver needs to be coupled (docs/protocol.md).
+// A poroFSI program does not write this loop: it implements fsi::CoupledSolver
+// (coupled_solver.hpp) and fsi::serve (serve.hpp) runs it. The raw API, for other programs:
 //
 //   fsi::MpiSession mpi(argc, argv);
 //   fsi::TransportOptions opt;  opt.name = "solid";  opt.apply_environment();  opt.apply_args(...)
@@ -56,10 +58,15 @@ class Participant {
 
   // After an Advance (collective): the incoming arrays. receive(): every rank gets the whole
   // set (replicated). receive_owned(): each rank gets the entries for `owned_ids`, in that
-  // order (throws UserError if an id is missing). Call at most one of them once per Advance;
-  // done() discards data that were not received.
+  // order, and the number of them the partner sent; an id the partner did not send throws
+  // UserError (MissingIds::Error) or is left at zero (MissingIds::Zero; received_positions()
+  // says which). Call at most one of them once per Advance; done() discards data that were not
+  // received. The by-id lookup is redone only when the incoming or the owned ids change.
   void receive(InterfaceData& out);
-  void receive_owned(std::span<const std::int64_t> owned_ids, InterfaceData& out);
+  std::size_t receive_owned(std::span<const std::int64_t> owned_ids, InterfaceData& out,
+                            MissingIds missing = MissingIds::Error);
+  // After receive_owned: per owned id, its position in the partner's set or -1 (not sent).
+  std::span<const std::ptrdiff_t> received_positions() const;
 
   // Completes the current command (collective). After an Advance, `local_part` is this rank's
   // share of the outgoing set (fields must match Advance::send_fields, in that order); rank 0

@@ -27,8 +27,9 @@ struct ProgramArgs {
 // Throws UserError with a usage line on a malformed command line.
 ProgramArgs parse_program_args(int argc, char** argv);
 
-// Runs body and turns the errors users cause into a clear message on stderr and exit code 1
-// (BlowUpError: 3, PeerFailure: 4). Use as: int main(int c, char** v) { return run_program(c, v, body); }
+// Runs body and turns errors into a clear message on stderr and the exit status of
+// exit_status.hpp (UserError: user error, BlowUpError: blow-up, PeerFailure: dead peer, any other
+// exception: internal). Use as: int main(int c, char** v) { return run_program(c, v, body); }
 int run_program(int argc, char** argv, const std::function<int(const ProgramArgs&)>& body);
 
 }  // namespace fsi

@@ -1,6 +1,7 @@
 #pragma once
-// The coupling schemes' Participant backed by the transport's PeerLink: converts window
-// requests into Advance commands and interface data between the two representations.
+// The coupling schemes' Participant backed by the transport's PeerLink: the scheme's command
+// with this peer's send_fields and phase settings; the interface data go to and from the
+// transport as they are (no copy).
 #include <map>
 #include <vector>
 
@@ -14,8 +15,8 @@ class PeerParticipant final : public Participant {
   // `sends`: the fields this participant sends back each window.
   PeerParticipant(fsi::PeerLink& link, std::vector<fsi::FieldSpec> sends);
   std::string name() const override { return link_.name(); }
-  void start_advance(const WindowRequest& request, const InterfaceData& in) override;
-  WindowResult finish_advance(InterfaceData& out) override;
+  void start_advance(const fsi::AdvanceCommand& request, const InterfaceData& in) override;
+  fsi::DoneReport finish_advance(InterfaceData& out) override;
   fsi::PeerLink& link() { return link_; }
   // Schedule-phase settings sent with every Advance until cleared (the driver sets them for the
   // first window of a phase).
@@ -25,7 +26,6 @@ class PeerParticipant final : public Participant {
   fsi::PeerLink& link_;
   std::vector<fsi::FieldSpec> sends_;
   fsi::AdvanceCommand command_;
-  fsi::InterfaceData wire_in_, wire_out_;  // reused every window
 };
 
 // Parses "name:components" entries of [[participant]].sends (UserError on a malformed one).

@@ -16,7 +16,7 @@
 
 #include "coupler/acceleration.hpp"
 #include "coupler/convergence.hpp"
-#include "coupler/scheme_interface_data.hpp"
+#include "coupler/interface_ops.hpp"
 #include "coupler/scheme_participant.hpp"
 #include "coupler/scheme_stats.hpp"
 
@@ -86,7 +86,7 @@ class CouplingScheme {
  protected:
   CouplingScheme(const SchemeSettings& settings, Participant& first, Participant& second);
   // Runs the window; on return last_first_/last_second_ hold the accepted values.
-  virtual void advance(const WindowRequest& first_request, const WindowRequest& second_request,
+  virtual void advance(const fsi::AdvanceCommand& first_request, const fsi::AdvanceCommand& second_request,
                        WindowStats& stats) = 0;
   virtual std::string save_extra() const { return {}; }
   virtual void load_extra(const std::string&) {}
@@ -101,11 +101,11 @@ class CouplingScheme {
 
   // One call of a participant: finish adds its time and substeps to `stats` and checks the
   // data it sent for blow-up.
-  void start(Participant& p, const WindowRequest& request, const InterfaceData& in);
+  void start(Participant& p, const fsi::AdvanceCommand& request, const InterfaceData& in);
   void finish(Participant& p, InterfaceData& out, ParticipantWindowStats& stats,
-              const WindowRequest& request, Sender sender);
+              const fsi::AdvanceCommand& request, Sender sender);
   void check_blowup(const InterfaceData& data, const std::string& sender_name,
-                    const WindowRequest& request, Sender sender);
+                    const fsi::AdvanceCommand& request, Sender sender);
 
   SchemeSettings settings_;
   Participant& first_;

@@ -19,8 +19,9 @@ namespace fsi::fluid {
 // a coupled run). False if the scene cannot be read (the standalone path reports that).
 bool coupled_scene(const fsi::ProgramArgs& args);
 
-// Validates the scene (--check: and exits), initialises MPI, joins the run and serves commands.
-// Returns the exit code; a dead coupler ends the process via exit_without_finalize (status 4).
+// Validates the scene (--check: and exits), initialises MPI, joins the run and serves commands
+// (the fluid is a fsi::CoupledSolver run by fsi::serve). Returns the exit status
+// (fsi/exit_status.hpp); a dead coupler ends the process via exit_without_finalize.
 int coupled_main(const fsi::ProgramArgs& args);
 
 }  // namespace fsi::fluid

@@ -4,11 +4,15 @@
 #include <string>
 #include <vector>
 
-#include "coupler/oscillator_exact.hpp"
 #include "coupler/scheme.hpp"
-#include "oscillator/mass.hpp"
+#include "oscillator/exact.hpp"
+#include "oscillator/oscillator_participant.hpp"
 
 namespace fsi::coupling::testing {
+
+using fsi::oscillator::OscillatorExact;
+using fsi::oscillator::OscillatorParams;
+using fsi::oscillator::OscillatorState;
 
 struct OscillatorRun {
   OscillatorRun(const OscillatorParams& p, const std::string& scheme, const SchemeSettings& s)

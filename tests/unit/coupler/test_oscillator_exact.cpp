@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "coupler/oscillator_exact.hpp"
+#include "oscillator/exact.hpp"
 #include "fsi/error.hpp"
 
-using fsi::coupling::OscillatorExact;
-using fsi::coupling::OscillatorParams;
+using fsi::oscillator::OscillatorExact;
+using fsi::oscillator::OscillatorParams;
 
 namespace {
 OscillatorParams params() {
@@ -62,7 +62,7 @@ TEST(OscillatorExact, TrapezoidSecondOrder) {
   const double T = 4.0;
   double prev = 0.0;
   for (int n : {40, 80, 160}) {
-    const auto s = fsi::coupling::oscillator_trapezoid(p, T, n);
+    const auto s = fsi::oscillator::oscillator_trapezoid(p, T, n);
     const auto e = exact.at(T);
     const double err = std::hypot(s.x[0] - e.x[0], s.x[1] - e.x[1]);
     if (prev > 0.0) {

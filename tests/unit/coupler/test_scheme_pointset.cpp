@@ -5,7 +5,11 @@
 // needed in every window, also right after the point set changed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "coupler/scheme.hpp"
 #include "fsi/error.hpp"
@@ -14,19 +18,38 @@ using namespace fsi::coupling;
 
 namespace {
 
+// Appends (or resets to zero) a field of `components` values per point; returns its values.
+std::span<double> add_field(InterfaceData& d, const std::string& name, int components) {
+  std::vector<fsi::FieldSpec> specs = d.fields();
+  InterfaceData copy = d;
+  if (d.field_index(name) < 0) specs.push_back({name, components});
+  d.set_fields(specs);
+  d.resize(copy.size());
+  std::copy(copy.ids().begin(), copy.ids().end(), d.ids().begin());
+  for (std::size_t f = 0; f < copy.fields().size(); ++f)
+    if (copy.fields()[f].name != name) std::copy(copy.field(f).begin(), copy.field(f).end(), d.field(f).begin());
+  return d.field(name);
+}
+
+fsi::DoneReport one_substep() {
+  fsi::DoneReport r;
+  r.substeps = 1;
+  return r;
+}
+
 class LinearFirst : public Participant {
  public:
   std::string name() const override { return "linear-first"; }
-  void start_advance(const WindowRequest&, const InterfaceData& in) override {
+  void start_advance(const fsi::AdvanceCommand&, const InterfaceData& in) override {
     in_ = &in;
   }
-  WindowResult finish_advance(InterfaceData& out) override {
-    out = InterfaceData{};
-    out.ids = in_->ids;
-    auto f = out.add_field("f", 1);
-    const InterfaceField* x = in_->find("x");
-    for (std::size_t i = 0; i < f.size(); ++i) f[i] = x ? -2.0 * x->values[i] + 1.0 : 0.0;
-    return {0.0, 1, 0.0};
+  fsi::DoneReport finish_advance(InterfaceData& out) override {
+    out = InterfaceData({{"f", 1}}, in_->size());
+    std::copy(in_->ids().begin(), in_->ids().end(), out.ids().begin());
+    auto f = out.field("f");
+    const int xi = in_->field_index("x");
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] = xi >= 0 ? -2.0 * in_->field(std::size_t(xi))[i] + 1.0 : 0.0;
+    return one_substep();
   }
 
  private:
@@ -36,26 +59,28 @@ class LinearFirst : public Participant {
 class LinearSecond : public Participant {
  public:
   std::string name() const override { return "linear-second"; }
-  void start_advance(const WindowRequest& r, const InterfaceData& in) override {
+  void start_advance(const fsi::AdvanceCommand& r, const InterfaceData& in) override {
     in_ = &in;
     points_ = r.window >= 3 ? 3 : 2;  // the point set grows at window 3
     c_ = 0.1 + 0.05 * double(r.window);
   }
-  WindowResult finish_advance(InterfaceData& out) override {
-    out = InterfaceData{};
-    for (std::size_t i = 0; i < points_; ++i) out.ids.push_back(std::int64_t(10 + i));
-    auto x = out.add_field("x", 1);
-    const InterfaceField* f = in_->find("f");
+  fsi::DoneReport finish_advance(InterfaceData& out) override {
+    out = InterfaceData({{"x", 1}}, points_);
+    for (std::size_t i = 0; i < points_; ++i) out.ids()[i] = std::int64_t(10 + i);
+    auto x = out.field("x");
+    const int fi_index = in_->field_index("f");
+    std::span<const double> f;
+    if (fi_index >= 0) f = in_->field(std::size_t(fi_index));
     double mean = 0.0;
-    if (f && !f->values.empty()) {
-      for (double v : f->values) mean += v;
-      mean /= double(f->values.size());
+    if (!f.empty()) {
+      for (double v : f) mean += v;
+      mean /= double(f.size());
     }
     for (std::size_t i = 0; i < points_; ++i) {
-      const double fi = f && f->values.size() == points_ ? f->values[i] : mean;
+      const double fi = f.size() == points_ ? f[i] : mean;
       x[i] = 1.5 * fi + c_;
     }
-    return {0.0, 1, 0.0};
+    return one_substep();
   }
 
  private:
@@ -89,8 +114,8 @@ TEST(SchemePointSet, GrowingPointSetRestartsTheAcceleration) {
       for (const auto& w : stats) EXPECT_TRUE(w.converged) << scheme << " " << acc;
       ASSERT_EQ(c->last_second().size(), 3u);
       const double x_star = (1.5 + 0.1 + 0.05 * 5) / 4.0;
-      for (double x : c->last_second().fields[0].values) EXPECT_NEAR(x, x_star, 1e-10);
-      for (double f : c->last_first().fields[0].values) EXPECT_NEAR(f, 1.0 - 2.0 * x_star, 1e-10);
+      for (double x : c->last_second().field(std::size_t(0))) EXPECT_NEAR(x, x_star, 1e-10);
+      for (double f : c->last_first().field(std::size_t(0))) EXPECT_NEAR(f, 1.0 - 2.0 * x_star, 1e-10);
       for (const auto& w : stats) EXPECT_GE(w.iterations, 2);
       std::printf("%s %s iterations per window:", scheme, acc);
       for (const auto& w : stats) std::printf(" %d", w.iterations);
@@ -118,12 +143,12 @@ namespace {
 class NoisySecond : public Participant {
  public:
   std::string name() const override { return "noisy-second"; }
-  void start_advance(const WindowRequest& r, const InterfaceData& in) override {
+  void start_advance(const fsi::AdvanceCommand& r, const InterfaceData& in) override {
     inner_.start_advance(r, in);
   }
-  WindowResult finish_advance(InterfaceData& out) override {
-    const WindowResult res = inner_.finish_advance(out);
-    auto noise = out.add_field("noise", 1);
+  fsi::DoneReport finish_advance(InterfaceData& out) override {
+    const fsi::DoneReport res = inner_.finish_advance(out);
+    auto noise = add_field(out, "noise", 1);
     ++calls_;
     for (std::size_t i = 0; i < noise.size(); ++i) noise[i] = std::sin(double(calls_ + i));
     return res;
@@ -150,11 +175,11 @@ TEST(SchemePointSet, OnlyAcceleratedFieldsAreIteratedOn) {
     const auto stats = c->run_to(0.0, 0.3, 0.1);
     for (const auto& w : stats) EXPECT_TRUE(w.converged) << scheme;
     // The pass-through field holds the latest output, unchanged by the acceleration.
-    const InterfaceField* noise = c->last_second().find("noise");
-    ASSERT_NE(noise, nullptr);
-    EXPECT_DOUBLE_EQ(noise->values[0], std::sin(double(second.calls())));
+    ASSERT_GE(c->last_second().field_index("noise"), 0);
+    EXPECT_DOUBLE_EQ(c->last_second().field("noise")[0], std::sin(double(second.calls())));
     const double x_star = (1.5 + 0.1 + 0.05 * 2) / 4.0;
-    EXPECT_NEAR(c->last_second().find("x")->values[0], x_star, 1e-10) << scheme;
+    ASSERT_GE(c->last_second().field_index("x"), 0);
+    EXPECT_NEAR(c->last_second().field("x")[0], x_star, 1e-10) << scheme;
   }
   // Iterating on every field, the noise never converges: a loud failure naming it.
   LinearFirst first;

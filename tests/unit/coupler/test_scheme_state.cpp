@@ -26,11 +26,11 @@ class Counting : public Participant {
  public:
   explicit Counting(Participant& inner) : inner_(inner) {}
   std::string name() const override { return inner_.name(); }
-  void start_advance(const WindowRequest& r, const InterfaceData& in) override {
+  void start_advance(const fsi::AdvanceCommand& r, const InterfaceData& in) override {
     if (r.t1 == r.t0) ++init_calls;
     inner_.start_advance(r, in);
   }
-  WindowResult finish_advance(InterfaceData& out) override { return inner_.finish_advance(out); }
+  fsi::DoneReport finish_advance(InterfaceData& out) override { return inner_.finish_advance(out); }
   int init_calls = 0;
 
  private:
@@ -41,17 +41,18 @@ class Counting : public Participant {
 class Poisoned : public Participant {
  public:
   std::string name() const override { return "poisoned"; }
-  void start_advance(const WindowRequest& r, const InterfaceData&) override { window_ = r.window; }
-  WindowResult finish_advance(InterfaceData& out) override {
-    out = InterfaceData{};
-    out.ids = {7, 42};
-    auto v = out.add_field("force", 3);
+  void start_advance(const fsi::AdvanceCommand& r, const InterfaceData&) override { window_ = r.window; }
+  fsi::DoneReport finish_advance(InterfaceData& out) override {
+    out = InterfaceData({{"force", 3}}, 2);
+    out.ids()[0] = 7;
+    out.ids()[1] = 42;
+    auto v = out.field("force");
     if (window_ == 1) v[4] = std::numeric_limits<double>::quiet_NaN();
     return {};
   }
 
  private:
-  std::int64_t window_ = 0;
+  std::uint64_t window_ = 0;
 };
 
 }  // namespace
@@ -126,7 +127,9 @@ TEST(SchemeState, PhaseSwitchAdoptsInterfaceWithoutNewInitialisation) {
   }
   EXPECT_EQ(c1.init_calls, 2);
   EXPECT_EQ(c2.init_calls, 1);
-  EXPECT_EQ(phase2->last_second().fields.at(0).values.at(0), m1.mass().position());
+  ASSERT_EQ(phase2->last_second().fields().size(), 1u);
+  ASSERT_EQ(phase2->last_second().size(), 1u);
+  EXPECT_EQ(phase2->last_second().field(std::size_t(0))[0], m1.mass().position());
 }
 
 TEST(SchemeState, NanIsBlowUpNamingFieldAndPoint) {
@@ -179,11 +182,11 @@ class Logged : public Participant {
   Logged(Participant& inner, std::string tag, std::string& log)
       : inner_(inner), tag_(std::move(tag)), log_(log) {}
   std::string name() const override { return inner_.name(); }
-  void start_advance(const WindowRequest& r, const InterfaceData& in) override {
+  void start_advance(const fsi::AdvanceCommand& r, const InterfaceData& in) override {
     if (r.t1 > r.t0) log_ += "s" + tag_ + std::to_string(r.iteration) + " ";
     inner_.start_advance(r, in);
   }
-  WindowResult finish_advance(InterfaceData& out) override {
+  fsi::DoneReport finish_advance(InterfaceData& out) override {
     log_ += "f" + tag_ + " ";
     return inner_.finish_advance(out);
   }

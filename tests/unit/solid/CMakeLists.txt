@@ -30,9 +30,10 @@ tail -n 1 '${solid_cli_out}/b/history.csv' > '${solid_cli_out}/b.last' && \
 cmp '${solid_cli_out}/a.last' '${solid_cli_out}/b.last'")
 set_tests_properties(solid_cli_check solid_cli_unknown_key solid_cli_run_restart PROPERTIES
                      LABELS "unit" TIMEOUT 60 ENVIRONMENT "${solid_mpi_env}")
-# Blow-up guard at the program boundary: 5x the stable step blows up, exit status 2 and a message.
+# Blow-up guard at the program boundary: 5x the stable step blows up, exit status 3 (blow-up,
+# fsi/exit_status.hpp) and a message.
 add_test(NAME solid_cli_blowup
          COMMAND sh -c "$<TARGET_FILE:fsi-solid> '${solid_scene}' --out '${CMAKE_CURRENT_BINARY_DIR}/cli_blowup' \
   --set solid.dt_safety=5 --set solid.allow_unstable_dt=true --set solid.breaking=false 2> '${CMAKE_CURRENT_BINARY_DIR}/blowup.err'; \
-  rc=$?; grep -q 'blew up' '${CMAKE_CURRENT_BINARY_DIR}/blowup.err' && test $rc -eq 2")
+  rc=$?; grep -q 'blew up' '${CMAKE_CURRENT_BINARY_DIR}/blowup.err' && test $rc -eq 3")
 set_tests_properties(solid_cli_blowup PROPERTIES LABELS "unit" TIMEOUT 60 ENVIRONMENT "${solid_mpi_env}")

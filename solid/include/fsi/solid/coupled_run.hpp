@@ -19,8 +19,10 @@ namespace fsi::solid {
 // coupled run instead of running alone).
 bool coupled_launch(int argc, char** argv);
 
-// The whole coupled program (arguments as every poroFSI program: fsi/program_args.hpp); returns
-// the exit code. A dead coupler ends the process via exit_without_finalize (status 4).
+// The whole coupled program (arguments as every poroFSI program: fsi/program_args.hpp): the
+// solid is a fsi::CoupledSolver run by fsi::serve (by id: each rank its own markers). Returns
+// the exit status (fsi/exit_status.hpp); a dead coupler ends the process via
+// exit_without_finalize.
 int coupled_main(int argc, char** argv);
 
 }  // namespace fsi::solid

@@ -1,11 +1,11 @@
-#include "coupler/oscillator_exact.hpp"
+#include "oscillator/exact.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
 
 #include "fsi/error.hpp"
 
-namespace fsi::coupling {
+namespace fsi::oscillator {
 namespace {
 
 Eigen::Matrix2d mass_matrix(const OscillatorParams& p) {
@@ -90,4 +90,4 @@ OscillatorState oscillator_trapezoid(const OscillatorParams& p, double t_end, in
   return {{x(0), x(1)}, {v(0), v(1)}};
 }
 
-}  // namespace fsi::coupling
+}  // namespace fsi::oscillator

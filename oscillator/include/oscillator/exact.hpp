@@ -7,7 +7,7 @@
 // implicit partitioned schemes converge to.
 #include <array>
 
-namespace fsi::coupling {
+namespace fsi::oscillator {
 
 struct OscillatorParams {
   double m1 = 1.0;   // kg
@@ -42,4 +42,4 @@ class OscillatorExact {
 // Monolithic trapezoid rule with n equal steps from 0 to t_end (2nd order, energy-conserving).
 OscillatorState oscillator_trapezoid(const OscillatorParams& p, double t_end, int steps);
 
-}  // namespace fsi::coupling
+}  // namespace fsi::oscillator
