@@ -4,3 +4,6 @@ file(GLOB fsi_rigid_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.
 add_library(fsi_rigid STATIC ${fsi_rigid_sources})
 target_include_directories(fsi_rigid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fsi_rigid PUBLIC fsi_solid fsi_common)
+
+add_executable(fsi-rigid app/main.cpp)
+target_link_libraries(fsi-rigid PRIVATE fsi_rigid)

@@ -1,0 +1,7 @@
+#pragma once
+// fsi-rigid's program: validation, the coupled participant or the standalone marker listing.
+namespace fsi::rigid {
+
+int main(int argc, char** argv);
+
+}  // namespace fsi::rigid
