@@ -3,12 +3,15 @@
 #include "coupler/coupler_driver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "coupler/checkpoint_store.hpp"
@@ -147,158 +150,223 @@ fsi::Check::Kind check_kind(const std::string& k) {
   return fsi::Check::Kind::RelDiff;
 }
 
-}  // namespace
+// The coupler's run: the window loop of shared/DESIGN.md §3 in small named steps.
+class CouplerRun {
+ public:
+  CouplerRun(const fsi::config::Scene& scene, const fsi::ProgramArgs& args)
+      : scene_(scene),
+        args_(args),
+        out_dir_(args.out_dir),
+        t_end_(scene.table("run").real("end_time")),
+        window_(scene.table("coupling").real("window")),
+        adaptive_(scene.table("coupling").boolean("adaptive_window")),
+        eps_(1e-12 * std::max(1.0, t_end_)),
+        sides_(sides(scene)),
+        phases_(make_phases(scene)),
+        store_(out_dir_, int(scene.table("checkpoint").integer("keep"))),
+        checkpoint_every_(scene.table("checkpoint").integer("every")),
+        checkpoint_on_stop_(scene.table("checkpoint").boolean("on_stop")),
+        progress_(t_end_, scene.table("output").real("progress_interval")) {}
 
-int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
-  const double wall_start = wall_seconds();
-  const auto run = scene.table("run");
-  const auto coupling = scene.table("coupling");
-  const fs::path out_dir = args.out_dir;
-  const double t_end = run.real("end_time");
-  const double window = coupling.real("window");
-  const bool adaptive = coupling.boolean("adaptive_window");
-  const auto [first_side, second_side] = sides(scene);
-
-  fsi::TransportOptions opt;
-  opt.name = "coupler";
-  opt.role = "coupler";
-  opt.apply_environment();
-  opt.launch = fsi::parse_launch_mode(args.launch.empty() ? run.string("launch") : args.launch);
-  if (opt.endpoint.empty()) opt.endpoint = "ipc://" + fs::absolute(out_dir / "control.sock").string();
-  opt.peer_timeout_s = run.real("peer_timeout");
-  opt.registration_timeout_s = run.real("register_timeout");
-  auto transport = fsi::CouplerTransport::bootstrap(opt);
-  fsi::CouplingInfo info{coupling.string("scheme"), t_end, window, {}};
-  transport.register_participants({first_side.name, second_side.name}, info);
-  std::printf("[coupler] %s and %s registered (%s launch); first = %s\n", first_side.name.c_str(),
-              second_side.name.c_str(), fsi::to_string(transport.launch_mode()).c_str(), first_side.name.c_str());
-
-  PeerParticipant first(transport.peer(first_side.name), first_side.sends);
-  PeerParticipant second(transport.peer(second_side.name), second_side.sends);
-  const std::vector<Phase> phases = make_phases(scene);
-  const auto ck = scene.table("checkpoint");
-  CheckpointStore store(out_dir, int(ck.integer("keep")));
-
-  LoopState st{0, 0.0, phase_at(phases, 0.0), window};
-  auto scheme = make_scheme(phases[st.phase].scheme_name, phases[st.phase].scheme, first, second);
-  const fs::path history_path = out_dir / "history.csv";
-  bool append_history = false;
-  if (!args.restart_dir.empty()) {
-    auto dir = CheckpointStore::latest(args.restart_dir);
-    if (!dir) throw UserError("--restart " + args.restart_dir + ": no complete checkpoint in " + args.restart_dir + "/checkpoints");
-    std::string scheme_bytes;
-    st = load_state(CheckpointStore::read_coupler_state(*dir), scheme_bytes);
-    scheme = make_scheme(phases[st.phase].scheme_name, phases[st.phase].scheme, first, second);
-    scheme->load(scheme_bytes);
-    for (PeerParticipant* p : {&first, &second}) p->link().start_restore(fs::absolute(*dir).string());
-    for (PeerParticipant* p : {&first, &second}) p->link().finish();
-    copy_history(fs::path(args.restart_dir) / "history.csv", history_path, st.window);
-    append_history = true;
-    std::printf("[coupler] restarted from %s at t = %.17g s (window %lld)\n", dir->c_str(), st.t,
-                static_cast<long long>(st.window));
+  int run() {
+    connect();
+    start_or_restart();
+    try {
+      while (more_windows()) {
+        const PlannedWindow w = next_window();
+        enter_phase(w.phase);
+        const WindowStats s = run_window(w);
+        record(w, s);
+        checkpoint_if_due();
+      }
+      if (checkpoint_on_stop_ && st_.window > 0) checkpoint();
+    } catch (const fsi::PeerFailure& e) {
+      // a dead peer cannot be stopped: tell the survivors why, main exits without MPI_Finalize
+      transport_->abort_all(std::string("coupler: ") + e.what());
+      throw;
+    } catch (const std::exception& e) {
+      stop_after_error(e);
+      throw;
+    }
+    const std::map<std::string, double> metrics = stop();
+    print_time_breakdown();
+    return verify(metrics);
   }
-  auto columns = WindowStats::csv_columns();
-  columns.push_back("phase");
-  fsi::CsvWriter history(history_path, columns, append_history);
 
-  auto checkpoint = [&](std::int64_t last_window) {
-    const fs::path dir = store.begin(last_window);
-    for (PeerParticipant* p : {&first, &second}) p->link().start_checkpoint(std::uint64_t(last_window), fs::absolute(dir).string());
-    for (PeerParticipant* p : {&first, &second}) p->link().finish();
-    store.commit(last_window, save_state(st, *scheme));
+ private:
+  struct PlannedWindow {
+    double t0 = 0.0, t1 = 0.0;  // s
+    std::size_t phase = 0;
   };
 
-  ProgressLine progress(t_end, scene.table("output").real("progress_interval"));
-  Totals totals;
-  const std::int64_t every = ck.integer("every");
-  const double t_start = st.t;
-  std::size_t phase_of_last_window = phases.size();  // none yet: a restart resends the phase settings
-  const double eps = 1e-12 * std::max(1.0, t_end);
-  try {
-    while (st.t < t_end - eps) {
-      const std::size_t ph = phase_at(phases, st.t);
-      if (ph != st.phase) {
-        auto next = make_scheme(phases[ph].scheme_name, phases[ph].scheme, first, second);
-        next->adopt_interface(*scheme);
-        scheme = std::move(next);
-        st.phase = ph;
-        std::printf("[coupler] t = %.6g s: phase '%s' (%s)\n", st.t, phases[ph].name.c_str(), scheme->name().c_str());
-      }
-      // Fixed windows end at (n + 1) * window exactly (no accumulated round-off, so a run that
-      // stops early and restarts meets the same window edges as an uninterrupted one).
-      double t1 = adaptive ? st.t + st.window_size : double(st.window + 1) * window;
-      t1 = std::min(t1, t_end);
-      if (ph + 1 < phases.size()) t1 = std::min(t1, phases[ph + 1].start);  // adaptive windows stop at phases
-      if (t_end - t1 < eps) t1 = t_end;
-      const double dt = t1 - st.t;
-      // phase settings go with the first window of the phase (and with a restart's first one)
-      const bool phase_start = st.window == 0 || ph != phase_of_last_window;
-      for (PeerParticipant* p : {&first, &second}) {
-        const auto it = phases[ph].settings.find(p->name());
-        p->set_settings(phase_start && it != phases[ph].settings.end() ? it->second
-                                                                       : std::map<std::string, std::string>{});
-      }
-      phase_of_last_window = ph;
-      WindowStats s = scheme->run_window(st.window, st.t, t1, dt / phases[ph].substeps_first,
-                                         dt / phases[ph].substeps_second);
-      std::vector<double> row = s.csv_row();
-      row.push_back(double(ph));
-      history.row(row);
-      totals.add(s, scheme->name().rfind("parallel", 0) == 0);
-      if (adaptive) {
-        double next = window;
-        for (double sug : {s.first.suggested_dt, s.second.suggested_dt})
-          if (sug > 0.0) next = std::min(next, sug);
-        st.window_size = next;
-      }
-      st.t = t1;
-      ++st.window;
-      progress.update(s, t_start, st.t >= t_end - eps);
-      if (every > 0 && st.window % every == 0 && st.t < t_end - eps) checkpoint(st.window - 1);
+  // Transport, registration, one PeerParticipant per side.
+  void connect() {
+    const auto run = scene_.table("run");
+    fsi::TransportOptions opt;
+    opt.name = "coupler";
+    opt.role = "coupler";
+    opt.apply_environment();
+    opt.launch = fsi::parse_launch_mode(args_.launch.empty() ? run.string("launch") : args_.launch);
+    if (opt.endpoint.empty()) opt.endpoint = "ipc://" + fs::absolute(out_dir_ / "control.sock").string();
+    opt.peer_timeout_s = run.real("peer_timeout");
+    opt.registration_timeout_s = run.real("register_timeout");
+    transport_.emplace(fsi::CouplerTransport::bootstrap(opt));
+    const auto& [a, b] = sides_;
+    fsi::CouplingInfo info{scene_.table("coupling").string("scheme"), t_end_, window_, {}};
+    transport_->register_participants({a.name, b.name}, info);
+    std::printf("[coupler] %s and %s registered (%s launch); first = %s\n", a.name.c_str(), b.name.c_str(),
+                fsi::to_string(transport_->launch_mode()).c_str(), a.name.c_str());
+    first_.emplace(transport_->peer(a.name), a.sends);
+    second_.emplace(transport_->peer(b.name), b.sends);
+  }
+
+  // The first phase's scheme from t = 0, or the last complete checkpoint of --restart.
+  void start_or_restart() {
+    st_ = LoopState{0, 0.0, phase_at(phases_, 0.0), window_};
+    scheme_ = make_phase_scheme(st_.phase);
+    const fs::path history_path = out_dir_ / "history.csv";
+    bool append_history = false;
+    if (!args_.restart_dir.empty()) {
+      auto dir = CheckpointStore::latest(args_.restart_dir);
+      if (!dir)
+        throw UserError("--restart " + args_.restart_dir + ": no complete checkpoint in " + args_.restart_dir +
+                        "/checkpoints");
+      std::string scheme_bytes;
+      st_ = load_state(CheckpointStore::read_coupler_state(*dir), scheme_bytes);
+      scheme_ = make_phase_scheme(st_.phase);
+      scheme_->load(scheme_bytes);
+      for (PeerParticipant* p : peers()) p->link().start_restore(fs::absolute(*dir).string());
+      for (PeerParticipant* p : peers()) p->link().finish();
+      copy_history(fs::path(args_.restart_dir) / "history.csv", history_path, st_.window);
+      append_history = true;
+      std::printf("[coupler] restarted from %s at t = %.17g s (window %lld)\n", dir->c_str(), st_.t,
+                  static_cast<long long>(st_.window));
     }
-    if (ck.boolean("on_stop") && st.window > 0) checkpoint(st.window - 1);
-  } catch (const fsi::PeerFailure& e) {
-    // a dead peer cannot be stopped: tell the survivors why, main exits without MPI_Finalize
-    transport.abort_all(std::string("coupler: ") + e.what());
-    throw;
-  } catch (const std::exception& e) {
-    // blow-up, convergence failure, bad input: stop the participants cleanly (final outputs)
+    auto columns = WindowStats::csv_columns();
+    columns.push_back("phase");
+    history_.emplace(history_path, columns, append_history);
+    t_start_ = st_.t;
+  }
+
+  bool more_windows() const { return st_.t < t_end_ - eps_; }
+
+  // The next window's edges: fixed windows end at (n + 1) * window exactly (no accumulated
+  // round-off, so a run that stops early and restarts meets the same window edges as an
+  // uninterrupted one); adaptive ones stop at phase starts; none ends past end_time.
+  PlannedWindow next_window() const {
+    PlannedWindow w;
+    w.phase = phase_at(phases_, st_.t);
+    w.t0 = st_.t;
+    double t1 = adaptive_ ? st_.t + st_.window_size : double(st_.window + 1) * window_;
+    t1 = std::min(t1, t_end_);
+    if (w.phase + 1 < phases_.size()) t1 = std::min(t1, phases_[w.phase + 1].start);
+    if (t_end_ - t1 < eps_) t1 = t_end_;
+    w.t1 = t1;
+    return w;
+  }
+
+  // A new phase takes over the interface values with its own scheme; its settings go with its
+  // first window (and with a restart's first one).
+  void enter_phase(std::size_t ph) {
+    if (ph != st_.phase) {
+      auto next = make_phase_scheme(ph);
+      next->adopt_interface(*scheme_);
+      scheme_ = std::move(next);
+      st_.phase = ph;
+      std::printf("[coupler] t = %.6g s: phase '%s' (%s)\n", st_.t, phases_[ph].name.c_str(), scheme_->name().c_str());
+    }
+    const bool phase_start = st_.window == 0 || ph != phase_of_last_window_;
+    for (PeerParticipant* p : peers()) {
+      const auto it = phases_[ph].settings.find(p->name());
+      p->set_settings(phase_start && it != phases_[ph].settings.end() ? it->second
+                                                                      : std::map<std::string, std::string>{});
+    }
+    phase_of_last_window_ = ph;
+  }
+
+  WindowStats run_window(const PlannedWindow& w) {
+    const double dt = w.t1 - w.t0;
+    const Phase& ph = phases_[w.phase];
+    return scheme_->run_window(st_.window, w.t0, w.t1, dt / ph.substeps_first, dt / ph.substeps_second);
+  }
+
+  // history.csv, totals, the next window's size, progress.
+  void record(const PlannedWindow& w, const WindowStats& s) {
+    std::vector<double> row = s.csv_row();
+    row.push_back(double(w.phase));
+    history_->row(row);
+    totals_.add(s, scheme_->name().rfind("parallel", 0) == 0);
+    if (adaptive_) {
+      double next = window_;
+      for (double sug : {s.first.suggested_dt, s.second.suggested_dt})
+        if (sug > 0.0) next = std::min(next, sug);
+      st_.window_size = next;
+    }
+    st_.t = w.t1;
+    ++st_.window;
+    progress_.update(s, t_start_, !more_windows());
+  }
+
+  void checkpoint_if_due() {
+    if (checkpoint_every_ > 0 && st_.window % checkpoint_every_ == 0 && more_windows()) checkpoint();
+  }
+
+  // Every participant writes its files into the partial directory, then the coupler its state.
+  void checkpoint() {
+    const std::int64_t last_window = st_.window - 1;
+    const fs::path dir = store_.begin(last_window);
+    for (PeerParticipant* p : peers())
+      p->link().start_checkpoint(std::uint64_t(last_window), fs::absolute(dir).string());
+    for (PeerParticipant* p : peers()) p->link().finish();
+    store_.commit(last_window, save_state(st_, *scheme_));
+  }
+
+  // Blow-up, convergence failure, bad input: stop the participants cleanly (final outputs).
+  void stop_after_error(const std::exception& e) {
     try {
-      for (PeerParticipant* p : {&first, &second}) p->link().start_stop(std::string("coupler error: ") + e.what());
-      for (PeerParticipant* p : {&first, &second}) p->link().finish();
+      for (PeerParticipant* p : peers()) p->link().start_stop(std::string("coupler error: ") + e.what());
+      for (PeerParticipant* p : peers()) p->link().finish();
     } catch (const std::exception&) {
-      transport.abort_all(std::string("coupler error: ") + e.what());
+      transport_->abort_all(std::string("coupler error: ") + e.what());
     }
-    throw;
   }
 
-  std::map<std::string, double> metrics;
-  for (PeerParticipant* p : {&first, &second}) p->link().start_stop("end of run");
-  for (PeerParticipant* p : {&first, &second}) {
-    for (const auto& [k, v] : p->link().finish().metrics) metrics[p->name() + "." + k] = v;
+  // Stop at the end of the run: the participants' metrics (NAME.key) and the coupler's.
+  std::map<std::string, double> stop() {
+    std::map<std::string, double> metrics;
+    for (PeerParticipant* p : peers()) p->link().start_stop("end of run");
+    for (PeerParticipant* p : peers())
+      for (const auto& [k, v] : p->link().finish().metrics) metrics[p->name() + "." + k] = v;
+    const Totals& t = totals_;
+    metrics["coupler.windows"] = double(t.windows);
+    metrics["coupler.iterations_mean"] = t.windows ? double(t.iterations) / double(t.windows) : 0.0;
+    metrics["coupler.iterations_max"] = double(t.max_iterations);
+    metrics["coupler.iterations_total"] = double(t.iterations);
+    metrics["coupler.unconverged_windows"] = double(t.unconverged);
+    metrics["coupler.substeps_" + first_->name()] = double(t.substeps_first);
+    metrics["coupler.substeps_" + second_->name()] = double(t.substeps_second);
+    return metrics;
   }
-  const double wall = wall_seconds() - wall_start;
-  metrics["coupler.windows"] = double(totals.windows);
-  metrics["coupler.iterations_mean"] = totals.windows ? double(totals.iterations) / double(totals.windows) : 0.0;
-  metrics["coupler.iterations_max"] = double(totals.max_iterations);
-  metrics["coupler.iterations_total"] = double(totals.iterations);
-  metrics["coupler.unconverged_windows"] = double(totals.unconverged);
-  metrics["coupler.substeps_" + first.name()] = double(totals.substeps_first);
-  metrics["coupler.substeps_" + second.name()] = double(totals.substeps_second);
 
-  std::printf("[coupler] time breakdown over %lld windows (%.3f s wall in the loop, %.3f s in all):\n"
-              "  compute %-10s %9.3f s (%5.1f%%)\n  compute %-10s %9.3f s (%5.1f%%)\n"
-              "  exchange + coupler %8.3f s (%5.1f%%)\n  waiting: %s %.3f s, %s %.3f s\n",
-              static_cast<long long>(totals.windows), totals.loop_wall, wall, first.name().c_str(),
-              totals.compute_first, 100 * totals.compute_first / std::max(totals.loop_wall, 1e-12),
-              second.name().c_str(), totals.compute_second,
-              100 * totals.compute_second / std::max(totals.loop_wall, 1e-12), totals.overhead,
-              100 * totals.overhead / std::max(totals.loop_wall, 1e-12), first.name().c_str(),
-              totals.loop_wall - totals.compute_first, second.name().c_str(), totals.loop_wall - totals.compute_second);
+  void print_time_breakdown() const {
+    const Totals& t = totals_;
+    const double wall = wall_seconds() - wall_start_;
+    const double loop = std::max(t.loop_wall, 1e-12);
+    std::printf("[coupler] time breakdown over %lld windows (%.3f s wall in the loop, %.3f s in all):\n"
+                "  compute %-10s %9.3f s (%5.1f%%)\n  compute %-10s %9.3f s (%5.1f%%)\n"
+                "  exchange + coupler %8.3f s (%5.1f%%)\n  waiting: %s %.3f s, %s %.3f s\n",
+                static_cast<long long>(t.windows), t.loop_wall, wall, first_->name().c_str(), t.compute_first,
+                100 * t.compute_first / loop, second_->name().c_str(), t.compute_second,
+                100 * t.compute_second / loop, t.overhead, 100 * t.overhead / loop, first_->name().c_str(),
+                t.loop_wall - t.compute_first, second_->name().c_str(), t.loop_wall - t.compute_second);
+  }
 
-  const auto checks = scene.tables("verification");
-  if (!checks.empty()) {
-    fsi::Metrics m(run.string("name"));
+  // metrics.json with the scene's [[verification]] checks; the verification-failed status when
+  // one fails.
+  int verify(const std::map<std::string, double>& metrics) const {
+    const auto checks = scene_.tables("verification");
+    if (checks.empty()) return exit_code(ExitStatus::Ok);
+    fsi::Metrics m(scene_.table("run").string("name"));
     for (const auto& [k, v] : metrics) m.value(k, v);
     for (const auto& c : checks) {
       const std::string key = c.string("metric");
@@ -308,16 +376,48 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
       m.add({c.string("name").empty() ? key : c.string("name"), value, c.real("reference"), c.real("tolerance"),
              check_kind(c.string("kind"))});
     }
-    m.write(out_dir / "metrics.json", wall);
+    m.write(out_dir_ / "metrics.json", wall_seconds() - wall_start_);
     for (const auto& c : m.checks())
       std::printf("[coupler] check %-28s %s: value %.6g, reference %.6g, tolerance %.3g\n", c.name.c_str(),
                   c.passed() ? "passed" : "FAILED", c.value, c.reference, c.tolerance);
-    if (!m.passed()) {
-      std::printf("[coupler] verification FAILED (see %s)\n", (out_dir / "metrics.json").c_str());
-      return exit_code(ExitStatus::VerificationFailed);
-    }
+    if (m.passed()) return exit_code(ExitStatus::Ok);
+    std::printf("[coupler] verification FAILED (see %s)\n", (out_dir_ / "metrics.json").c_str());
+    return exit_code(ExitStatus::VerificationFailed);
   }
-  return 0;
+
+  std::unique_ptr<CouplingScheme> make_phase_scheme(std::size_t ph) {
+    return make_scheme(phases_[ph].scheme_name, phases_[ph].scheme, *first_, *second_);
+  }
+  std::array<PeerParticipant*, 2> peers() { return {&*first_, &*second_}; }
+
+  const fsi::config::Scene& scene_;
+  const fsi::ProgramArgs& args_;
+  const double wall_start_ = wall_seconds();
+  const fs::path out_dir_;
+  const double t_end_, window_;  // s
+  const bool adaptive_;
+  const double eps_;  // s, tolerance on time comparisons
+  const std::pair<Side, Side> sides_;
+  const std::vector<Phase> phases_;
+  const CheckpointStore store_;
+  const std::int64_t checkpoint_every_;
+  const bool checkpoint_on_stop_;
+  std::optional<fsi::CouplerTransport> transport_;
+  std::optional<PeerParticipant> first_, second_;
+  std::unique_ptr<CouplingScheme> scheme_;
+  std::optional<fsi::CsvWriter> history_;
+  LoopState st_;
+  double t_start_ = 0.0;                      // s, where this run (or restart) began
+  std::size_t phase_of_last_window_ = ~std::size_t(0);  // none yet: a restart resends the settings
+  ProgressLine progress_;
+  Totals totals_;
+};
+
+}  // namespace
+
+int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
+  CouplerRun run(scene, args);
+  return run.run();
 }
 
 }  // namespace fsi::coupling
