@@ -1,4 +1,5 @@
-# Unit tests of the coupling schemes, accelerations and the oscillator (helper "schemes").
+# Unit tests of the coupling schemes, accelerations, the oscillator and the participant rules
+# (LocalParticipant).
 if(NOT TARGET fsi_coupling)
   return()
 endif()
@@ -11,7 +12,8 @@ add_executable(test_coupling
   test_scheme_orders.cpp
   test_scheme_stability.cpp
   test_scheme_state.cpp
-  test_scheme_pointset.cpp)
+  test_scheme_pointset.cpp
+  test_local_participant.cpp)
 target_link_libraries(test_coupling PRIVATE fsi_oscillator fsi_coupling GTest::gtest_main)
 gtest_discover_tests(test_coupling
   TEST_PREFIX "coupler."

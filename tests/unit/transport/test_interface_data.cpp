@@ -68,6 +68,30 @@ TEST(InterfaceData, SelectByIdFollowsTheOwnedOrder) {
   EXPECT_EQ(mine.field("area")[2], 1.0);
   const std::vector<std::int64_t> unknown = {100, 7};
   EXPECT_THROW(fsi::select_by_id(all, index, unknown, mine), fsi::UserError);
+  // Left at zero instead, and counted: the entry of 7 is zero, that of 102 is copied.
+  const std::vector<std::int64_t> partly = {102, 7};
+  EXPECT_EQ(fsi::select_by_id(all, index, partly, mine, fsi::MissingIds::Zero), 1u);
+  ASSERT_EQ(mine.size(), 2u);
+  EXPECT_EQ(mine.ids()[1], 7);
+  EXPECT_EQ(mine.field("x")[0], 20.0);
+  EXPECT_EQ(mine.field("x")[3], 0.0);
+  EXPECT_EQ(mine.field("x")[5], 0.0);
+  EXPECT_EQ(mine.field("area")[0], 1.0);
+  EXPECT_EQ(mine.field("area")[1], 0.0);
+  // IdSelection gives the same positions and follows a changed owned set.
+  fsi::IdSelection selection;
+  selection.update(all.ids(), partly);
+  EXPECT_EQ(selection.found(), 1u);
+  EXPECT_EQ(selection.positions()[0], 2);
+  EXPECT_EQ(selection.positions()[1], -1);
+  fsi::InterfaceData again;
+  EXPECT_EQ(fsi::select_by_id(all, selection, partly, again, fsi::MissingIds::Zero), 1u);
+  EXPECT_EQ(again.field("x")[2], 22.0);
+  EXPECT_THROW(fsi::select_by_id(all, selection, partly, again), fsi::UserError);
+  selection.update(all.ids(), owned);
+  EXPECT_EQ(selection.found(), 3u);
+  EXPECT_EQ(fsi::select_by_id(all, selection, owned, again), 3u);
+  EXPECT_EQ(again.field("x")[0], 40.0);
 }
 
 TEST(InterfaceData, DuplicateIdsAreRejected) {
