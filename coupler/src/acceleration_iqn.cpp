@@ -1,6 +1,7 @@
 // IQN-ILS (Degroote, Bathe & Vierendeels 2009): least-squares quasi-Newton on the residual
 // r = H(x) - x. Columns V_i = r_{i+1} - r_i, W_i = H(x_{i+1}) - H(x_i) from consecutive
-// iterations of this window and of up to `reuse_windows` previous ones, newest first.
+// iterations of this window and of up to `reuse_windows` previous ones, newest first; the
+// reused ones are dropped in a window whose residual grows from one iteration to the next.
 // Filter (QR1-like, Haelterman et al. 2016): Gram-Schmidt (twice, for orthogonality in finite
 // precision) newest first; a column whose orthogonal part is below filter_limit x its own norm
 // is nearly dependent on newer ones and is dropped for good. Then R alpha = -Q^T r_k and
@@ -36,6 +37,10 @@ class IqnIls final : public Acceleration {
     Eigen::Map<const Eigen::VectorXd> hv(h.data(), n);
     r_ = hv - xv;
     if (iteration > 0 && has_prev_) {
+      // Reused columns describe earlier windows' interface maps; when the residual grew they
+      // no longer fit this window's (e.g. geometry that changed between windows), so they are
+      // dropped and the iteration goes on with this window's own secants.
+      if (r_.squaredNorm() > r_prev_.squaredNorm()) drop_reused_columns();
       shift_columns();
       V_.col(0) = r_ - r_prev_;
       W_.col(0) = hv - h_prev_;
@@ -138,6 +143,10 @@ class IqnIls final : public Acceleration {
     has_prev_ = false;
   }
 
+  void drop_reused_columns() {
+    for (int j = cols_ - 1; j >= 0; --j)
+      if (tag_[std::size_t(j)] < window_counter_) remove_column(j);
+  }
   // Makes room for a new newest column 0 (the oldest falls off when full).
   void shift_columns() {
     const int last = std::min(cols_, max_cols_ - 1);

@@ -142,6 +142,14 @@ class CoupledSolid final : public fsi::CoupledSolver {
     const SurfaceMarkers& mk = solver_.markers();
     if (out_part_.fields() != a.send_fields) out_part_.set_fields(a.send_fields);
     const std::size_t n = mk.size();
+    // Normals and areas follow the deformation (markers.hpp), but inside an implicit window they
+    // keep the values of iteration 0: the coupler iterates on positions and velocities only, and
+    // geometry that moved with every iteration would make the fixed point depend on fields the
+    // acceleration does not see (IQN-ILS then stalls). A changed marker set sends fresh values.
+    const bool reuse_geometry = a.implicit && a.iteration > 0 && geometry_window_ == a.window &&
+                                out_part_.size() == n &&
+                                std::equal(mk.id.begin(), mk.id.end(), out_part_.ids().begin());
+    geometry_window_ = a.window;
     out_part_.resize(n);
     out_part_.time = a.t1;
     std::copy(mk.id.begin(), mk.id.end(), out_part_.ids().begin());
@@ -154,9 +162,10 @@ class CoupledSolid final : public fsi::CoupledSolver {
       } else if (spec.name == "velocity" && spec.components == 3) {
         src[0] = &mk.vx, src[1] = &mk.vy, src[2] = &mk.vz;
       } else if (spec.name == "normal" && spec.components == 3) {
+        if (reuse_geometry) continue;  // keeps iteration 0's values (out_part_ is not cleared)
         src[0] = &mk.nx, src[1] = &mk.ny, src[2] = &mk.nz;
       } else if (spec.name == "area" && spec.components == 1) {
-        std::copy(mk.area.begin(), mk.area.end(), v.begin());
+        if (!reuse_geometry) std::copy(mk.area.begin(), mk.area.end(), v.begin());
         continue;
       } else {
         throw fsi::UserError("fsi-solid sends position:3, velocity:3, normal:3 and area:1, not \"" +
@@ -260,6 +269,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
   double dt_own_;             // s, the model's own step (stable limit × safety, or the scene's)
   SolidSolver::State saved_;  // state at the start of an implicit window
   std::uint64_t loads_epoch_ = 0;  // marker-set epoch the stored tractions belong to
+  std::uint64_t geometry_window_ = ~0ull;  // window whose normals/areas out_part_ holds
   fsi::InterfaceData loads_, out_part_;
   std::vector<double> tx_, ty_, tz_;      // Pa, traction per marker of this window
   std::vector<double> traction_;          // Pa, last received traction per marker (3 per marker)
