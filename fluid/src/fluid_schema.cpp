@@ -71,6 +71,19 @@ const fsi::config::Schema& fluid_schema() {
            {"outflow", Type::String, "\"zero-gradient\"", "", "Outflow velocity condition (p = 0 on the face).",
             {}, {}, {"zero-gradient", "convective"}},
        }},
+      {"fluid.ibm",
+       "Immersed boundary (multi-direct forcing with the Roma 3-point delta) and normal-probe "
+       "tractions at the solid's surface markers (shared/DESIGN.md §4).",
+       {
+           {"iterations", Type::Int, "2", "", "Multi-direct forcing iterations N_s per RK3 substep.",
+            1.0, 10.0},
+           {"retraction", Type::Real, "0.0", "Δ",
+            "How far inside the nominal surface the forcing points sit, in grid spacings. Calibrated "
+            "on Stokes drag in sphere arrays at D/Δ = 16 (tests/verification/fluid_ibm): K error "
+            "+1.4% (c = 0.027) and +1.6% (c = 0.125) at 0, −5% and −9% at 0.3.", 0.0, 1.0},
+           {"probe_length", Type::Real, "2.0", "Δ",
+            "Normal-probe length from the nominal surface to the tip, in grid spacings.", 0.5, 4.0},
+       }},
   };
   return schema;
 }

@@ -37,10 +37,12 @@ class TractionSampler {
   double pressure(const FluidState& s, const std::array<double, 3>& x) const;
   std::array<std::array<double, 3>, 3> gradient(const FluidState& s,
                                                 const std::array<double, 3>& x) const;
+  // Pa/m, the mean driving pressure gradient along the flow direction (not in s.p).
+  double mean_gradient(const FluidState& s) const;
+  int flow_dir() const { return settings_.flow_dir; }
 
  private:
   std::array<double, 3> wrap(const std::array<double, 3>& x) const;
-  double mean_gradient(const FluidState& s) const;
 
   Grid grid_;
   FluidSettings settings_;
