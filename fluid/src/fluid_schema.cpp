@@ -77,10 +77,11 @@ const fsi::config::Schema& fluid_schema() {
        {
            {"iterations", Type::Int, "2", "", "Multi-direct forcing iterations N_s per RK3 substep.",
             1.0, 10.0},
-           {"retraction", Type::Real, "0.0", "Δ",
+           {"retraction", Type::Real, "0.4", "Δ",
             "How far inside the nominal surface the forcing points sit, in grid spacings. Calibrated "
-            "on Stokes drag in sphere arrays at D/Δ = 16 (tests/verification/fluid_ibm): K error "
-            "+1.4% (c = 0.027) and +1.6% (c = 0.125) at 0, −5% and −9% at 0.3.", 0.0, 1.0},
+            "on Stokes drag through a sphere array at D/Δ = 16, c = 0.125 (tests/verification/"
+            "fluid_ibm): K error +16% at 0, +2.4% (implicit) / +3.9% (explicit) at 0.3, −1.9% / −0.1% "
+            "at 0.4, −5.7% (implicit) at 0.5.", 0.0, 1.0},
            {"probe_length", Type::Real, "2.0", "Δ",
             "Normal-probe length from the nominal surface to the tip, in grid spacings.", 0.5, 4.0},
        }},

@@ -72,6 +72,12 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
   }
   shared_.set_items(touches_, 3);
   values_.assign(3 * n, 0.0);
+  // Keep the warm start when the markers are the same ones (a moving body), else start at zero.
+  const bool same = q_prev_[0].size() == n && previous_ids_ == m.id;
+  if (!same)
+    for (auto& q : q_prev_) q.assign(n, Vec3{});
+  previous_ids_ = m.id;
+  q_.assign(n, Vec3{});
   impulse_.assign(n, Vec3{});
   forces_.assign(n, Vec3{});
   diag_.bodies.assign(std::size_t(m.body_count()), BodyLoads{});
@@ -90,24 +96,40 @@ void ImmersedBoundary::interpolate(const Velocity& u) {
   shared_.reduce(values_);
 }
 
-void ImmersedBoundary::apply(Velocity& u, double dt_sub, double /*time*/) {
+void ImmersedBoundary::apply(Velocity& u, double dt_sub, double time) {
   const double dv_over_h3 = 1.0 / (grid_.spacing * grid_.spacing);  // ΔV_h/(A_h Δ³) = 1/Δ²
-  for (int s = 0; s < settings_.iterations; ++s) {
-    interpolate(u);
-    for (std::size_t h : local_) {
-      const double dv = markers_.area[h] * grid_.spacing;  // ΔV_h = A_h Δ
-      for (int c = 0; c < 3; ++c) {
-        const double du = markers_.velocity[h][c] - values_[3 * h + c];  // Δt_r ΔQ_h
-        values_[3 * h + c] = du;
-        if (owner_[h]) impulse_[h][c] += rho_ * dv * du;
-      }
+  // Substep r of the step starting at `time` (the Stepper passes the step's start time).
+  substep_ = (time == substep_time_ && substep_ < 2) ? substep_ + 1 : 0;
+  substep_time_ = time;
+  std::vector<Vec3>& q_prev = q_prev_[std::size_t(substep_)];
+  // Warm start: begin with the same substep's force of the previous step (values_ = Δt_r Q_prev).
+  // In a steady state it is the answer, so the result does not depend on Δt through the
+  // iterations' residual (which grows with Δt). Per substep, because with implicit diffusion the
+  // force that holds the wall depends on the substep's γ_r.
+  for (std::size_t h : local_)
+    for (int c = 0; c < 3; ++c) values_[3 * h + c] = dt_sub * q_prev[h][c];
+  for (int s = 0; s <= settings_.iterations; ++s) {
+    if (s > 0) {
+      interpolate(u);
+      for (std::size_t h : local_)
+        for (int c = 0; c < 3; ++c) values_[3 * h + c] = markers_.velocity[h][c] - values_[3 * h + c];
     }
-    // û += Δt_r ΔQ_h δ ΔV_h = (V_h − Û_h) φφφ A_h/Δ²  (all markers' interpolations came first)
+    // û += Δt_r ΔQ_h δ ΔV_h = Δt_r ΔQ_h φφφ A_h/Δ²  (all markers' interpolations came first)
     for (std::size_t l = 0; l < local_.size(); ++l) {
       const std::size_t h = local_[l];
       const double scale = markers_.area[h] * dv_over_h3;
-      for (int c = 0; c < 3; ++c) stencil_[l][c].spread(u[c], values_[3 * h + c] * scale);
+      const double dv = markers_.area[h] * grid_.spacing;  // ΔV_h = A_h Δ
+      for (int c = 0; c < 3; ++c) {
+        const double du = values_[3 * h + c];  // Δt_r ΔQ_h
+        stencil_[l][c].spread(u[c], du * scale);
+        q_[h][c] += du / dt_sub;
+        if (owner_[h]) impulse_[h][c] += rho_ * dv * du;
+      }
     }
+  }
+  for (std::size_t h : local_) {
+    q_prev[h] = q_[h];
+    q_[h] = Vec3{};
   }
   elapsed_ += dt_sub;
 }

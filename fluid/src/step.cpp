@@ -33,6 +33,13 @@ Stepper::Stepper(const Decomposition& decomp, const Grid& grid, const BoundaryCo
 
 Stepper::~Stepper() = default;
 
+void Stepper::set_forcing_hook(ForcingHook* hook) {
+  hook_ = hook;
+  const auto& n = grid_.n_local;
+  if (hook_ && settings_.diffusion == Diffusion::Implicit && forced_.u.size() == 0)
+    forced_ = Velocity(n[0], n[1], n[2]);
+}
+
 void Stepper::fill_velocity_ghosts(Velocity& vel) const {
   timers_.boundary.start();
   for (int c = 0; c < 3; ++c) halo_->exchange(vel[c]);
@@ -52,10 +59,10 @@ void Stepper::step(FluidState& s, double dt) {
   for (int r = 0; r < 3; ++r) {
     const double dt_sub = Rk3::gamma[r] * dt;
     predictor(s, r, dt);                                // u* = u + Δt(α H + β H_old − γ∇p/ρ)
-    if (hook_) {                                        // û = u* + Δt_r q  (IBM forcing)
+    if (hook_ && settings_.diffusion == Diffusion::Explicit) {  // û = u* + Δt_r q  (IBM forcing)
       fill_velocity_ghosts(s.vel);  // the delta kernel reads across block edges
       hook_->apply(s.vel, dt_sub, s.time);
-    }
+    }  // (implicit diffusion: the predictor forces its explicit estimate, see implicit_predictor)
     forcing_shift += constrain_fluxes(s.vel, r, dt);    // flow rate / outflow mass flux
     projection(s, r, dt);                               // ∇²φ = ρ∇·û/(γΔt); u = û − γΔt∇φ/ρ; p += φ
     std::swap(rhs_, rhs_old_);
@@ -101,6 +108,8 @@ void Stepper::predictor(FluidState& s, int r, double dt) {
                               : 0.0;
     if (!implicit) {
       rk_increment(rhs_[c], rhs_old_[c], s.p, c, a, b, g, source, s.vel[c], true);
+    } else if (hook_) {
+      rk_increment(rhs_[c], rhs_old_[c], s.p, c, a, b, g, source, forced_[c], false);
     } else {
       rk_increment(rhs_[c], rhs_old_[c], s.p, c, a, b, g, source, work_, false);
       timers_.momentum.stop();
@@ -111,9 +120,44 @@ void Stepper::predictor(FluidState& s, int r, double dt) {
     }
   }
   timers_.momentum.stop();
+  if (implicit && hook_) implicit_forced(s, r, dt);
   timers_.boundary.start();
   bounds_.velocity(s.vel);
   timers_.boundary.stop();
+}
+
+void Stepper::implicit_forced(FluidState& s, int r, double dt) {
+  // Crank–Nicolson with the IBM force inside the solve (forced_ holds the rk increments): the
+  // hook forces the explicit estimate ũ = u + rhs + 2a∇²u, and its change joins the right-hand
+  // side, (1 − a∇²) δu = ũ_forced − u. The force then acts as itself, not smoothed by
+  // (1 − a∇²)⁻¹, so a steady state does not depend on Δt.
+  const double a = 0.5 * Rk3::gamma[r] * dt * settings_.nu;
+  timers_.momentum.start();
+  for (int c = 0; c < 3; ++c) {
+    laplacian(s.vel[c], grid_, phi_);
+    double* w = forced_[c].data();
+    const double* l = phi_.data();
+    const double* u = s.vel[c].data();
+    for (std::size_t i = 0; i < forced_[c].size(); ++i) w[i] += u[i] + 2.0 * a * l[i];
+  }
+  timers_.momentum.stop();
+  fill_velocity_ghosts(forced_);
+  hook_->apply(forced_, Rk3::gamma[r] * dt, s.time);
+  for (int c = 0; c < 3; ++c) {
+    timers_.helmholtz.start();
+    double* w = work_.data();
+    const double* f = forced_[c].data();
+    const double* u = s.vel[c].data();
+    for (std::size_t i = 0; i < work_.size(); ++i) w[i] = f[i] - u[i];
+    helmholtz_[c]->solve_helmholtz(work_, a);
+    double* x = s.vel[c].data();
+    for (int k = 1; k <= s.vel[c].nz(); ++k)
+      for (int j = 1; j <= s.vel[c].ny(); ++j) {
+        const std::size_t row = s.vel[c].index(0, j, k);
+        for (int i = 1; i <= s.vel[c].nx(); ++i) x[row + i] += w[row + i];
+      }
+    timers_.helmholtz.stop();
+  }
 }
 
 void Stepper::implicit_diffusion(Field& u, int c, int r, double dt) {

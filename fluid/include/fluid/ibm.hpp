@@ -4,14 +4,20 @@
 // substep before the projection. Per iteration s = 1..N_s:
 //   Û_h = Σ_x û(x) δ(x − X_h) Δ³                      (each velocity component at its faces)
 //   Q_h += (V_h − Û_h)/Δt_r,   û += Δt_r Σ_h (V_h − Û_h)/Δt_r δ(x − X_h) ΔV_h,   ΔV_h = A_h Δ
-// where X_h = nominal marker position − r_d n̂_h (retraction r_d). Every rank forces with the
-// markers whose support touches its block, interpolating and spreading over the points it owns;
+// where X_h = nominal marker position − r_d n̂_h (retraction r_d). Each substep starts from the
+// same substep's Q_h of the previous step (spread once, then the N_s corrections): in a steady
+// state that is the answer, so the residual slip of the iterations (which grows with Δt) no
+// longer shifts the drag. With implicit diffusion the Stepper forces the explicit estimate and
+// puts the change into the Crank–Nicolson solve (Stepper::implicit_forced). Before these two,
+// K of the Stokes sphere array went from +14% to −24% as Δt went from 0.9 to 40 explicit
+// viscous limits; after, 4.88 and 4.88 (tests/verification/fluid_ibm). set_markers() keeps the
+// warm start when the ids are the same in the same order, else starts from zero.
+// Every rank forces with the markers whose support touches its block, interpolating and spreading over the points it owns;
 // the partial interpolations of markers on block sides are summed across ranks (SharedSum), so
 // the result does not depend on the decomposition (to round-off).
 // Usage per coupling window (all ranks, collective): set_markers(m) when the markers changed (or
 // every window), reset_forces(), advance the fluid (the Stepper calls apply()), then
-// marker_forces() and diagnostics(state). Explicit and implicit diffusion alike: the hook acts on
-// u* after the (Crank–Nicolson) predictor.
+// marker_forces() and diagnostics(state).
 #include <mpi.h>
 
 #include <array>
@@ -34,7 +40,7 @@ class Decomposition;
 // [fluid.ibm] of a scene.
 struct IbmSettings {
   int iterations = 2;         // N_s, multi-direct forcing iterations per substep
-  double retraction = 0.0;    // r_d in grid spacings Δ: markers sit r_d inside the nominal surface
+  double retraction = 0.4;    // r_d in grid spacings Δ: markers sit r_d inside the nominal surface
   double probe_length = 2.0;  // normal probe length in Δ (normal_probe.hpp)
 };
 IbmSettings read_ibm_settings(const fsi::config::Table& table);
@@ -97,6 +103,11 @@ class ImmersedBoundary final : public ForcingHook {
   std::vector<char> touches_, owner_;                 // per marker
   SharedSum shared_;
   std::vector<double> values_;  // 3 per marker: interpolated velocity, then V − Û
+  std::vector<Vec3> q_;                       // m/s², Q_h of this substep
+  std::array<std::vector<Vec3>, 3> q_prev_;   // m/s², Q_h of each substep of the previous step
+  int substep_ = 0;
+  double substep_time_ = -1e300;
+  std::vector<std::int64_t> previous_ids_;
   std::vector<Vec3> impulse_;   // kg m/s given to the fluid per marker (owner rank only)
   std::vector<Vec3> forces_;
   double elapsed_ = 0.0;

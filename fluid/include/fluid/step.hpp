@@ -59,7 +59,10 @@ class Stepper {
   // Fill ghosts (halos, then boundary conditions) of a velocity / a pressure-like field.
   void fill_velocity_ghosts(Velocity& vel) const;
   void fill_pressure_ghosts(Field& p) const;
-  void set_forcing_hook(ForcingHook* hook) { hook_ = hook; }
+  // With implicit diffusion the hook forces the predictor's explicit estimate and its change
+  // enters the Crank–Nicolson solve (Stepper::implicit_forced); with explicit diffusion it acts
+  // on u* before the projection.
+  void set_forcing_hook(ForcingHook* hook);
   // Removes the divergence of an initial field (u −= ∇φ with ∇²φ = ∇·u); ghosts filled.
   void make_solenoidal(Velocity& vel);
 
@@ -71,6 +74,7 @@ class Stepper {
  private:
   void predictor(FluidState& s, int r, double dt);
   void implicit_diffusion(Field& u, int c, int r, double dt);
+  void implicit_forced(FluidState& s, int r, double dt);
   double constrain_fluxes(Velocity& vel, int r, double dt);
   void projection(FluidState& s, int r, double dt);
 
@@ -87,6 +91,7 @@ class Stepper {
   Field work_;              // scratch (Laplacian)
   std::unique_ptr<FlowRateForcing> flow_rate_;
   ForcingHook* hook_ = nullptr;
+  Velocity forced_;  // implicit diffusion with a hook: the forced explicit estimate
   mutable StepTimers timers_;
 };
 
