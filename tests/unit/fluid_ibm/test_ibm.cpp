@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <fftw3.h>
+
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <numbers>
 
@@ -188,4 +191,50 @@ TEST(NormalProbe, ExactForLinearPressureAndWallShear) {
     EXPECT_NEAR(probe.wall_pressure()[h], p, 1e-12);
   }
   EXPECT_LT(err, 1e-12);
+}
+
+TEST(ImmersedBoundary, FullStepsSameOnEveryDecomposition) {
+  // Three RK3 steps of a pressure-driven periodic box with a sphere, implicit diffusion (the
+  // forcing inside the Crank–Nicolson solve) and explicit: each rank count against one rank.
+  for (Diffusion diffusion : {Diffusion::Implicit, Diffusion::Explicit}) {
+    RunConfig c;
+    c.cells = {16, 16, 16};
+    c.length = {1.0, 1.0, 1.0};
+    c.settings.nu = 0.1;
+    c.settings.rho = 1.0;
+    c.settings.diffusion = diffusion;
+    c.settings.forcing = Forcing::PressureGradient;
+    c.settings.pressure_gradient = 1.0;
+    c.fftw_flags = FFTW_ESTIMATE;
+    c.steps = 3;
+    const double dt = 2e-3;
+    auto run = [&](MPI_Comm comm) {
+      auto d = std::make_unique<FluidDriver>(c, comm, std::filesystem::path{});
+      auto ibm = std::make_unique<ImmersedBoundary>(d->decomposition(), d->grid(), c.settings, IbmSettings{});
+      ibm->set_markers(sphere_markers({0.5, 0.5, 0.5}, 0.25, 1.0 / 16));
+      d->stepper().set_forcing_hook(ibm.get());
+      d->prepare();
+      for (int s = 0; s < 3; ++s) d->advance(dt);
+      return std::make_pair(std::move(d), std::move(ibm));
+    };
+    auto [serial, ibm_s] = run(MPI_COMM_SELF);
+    auto [parallel, ibm_p] = run(MPI_COMM_WORLD);
+    const Grid& g = parallel->grid();
+    double diff = 0.0, scale = 0.0;
+    for (int q = 0; q < 3; ++q)
+      for (int k = 1; k <= g.n_local[2]; ++k)
+        for (int j = 1; j <= g.n_local[1]; ++j)
+          for (int i = 1; i <= g.n_local[0]; ++i) {
+            const double s = serial->state().vel[q](i + g.offset[0], j + g.offset[1], k + g.offset[2]);
+            diff = std::max(diff, std::abs(parallel->state().vel[q](i, j, k) - s));
+            scale = std::max(scale, std::abs(s));
+          }
+    MPI_Allreduce(MPI_IN_PLACE, &diff, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    EXPECT_GT(scale, 1e-4);
+    EXPECT_LT(diff, 1e-12 * scale) << (diffusion == Diffusion::Implicit ? "implicit" : "explicit");
+    // The sphere holds: slip well below the flow it blocks.
+    const auto& dg = ibm_p->diagnostics(parallel->state());
+    EXPECT_LT(dg.slip_max, 0.05 * scale);
+    EXPECT_GT(dg.bodies[0].ibm_force[0], 0.0);  // drag points downstream
+  }
 }
