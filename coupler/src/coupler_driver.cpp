@@ -242,9 +242,8 @@ class CouplerRun {
       std::printf("[coupler] restarted from %s at t = %.17g s (window %lld)\n", dir->c_str(), st_.t,
                   static_cast<long long>(st_.window));
     }
-    auto columns = WindowStats::csv_columns();
-    columns.push_back("phase");
-    history_.emplace(history_path, columns, append_history);
+    history_path_ = history_path;
+    append_history_ = append_history;
     t_start_ = st_.t;
   }
 
@@ -290,10 +289,30 @@ class CouplerRun {
     return scheme_->run_window(st_.window, w.t0, w.t1, dt / ph.substeps_first, dt / ph.substeps_second);
   }
 
+  // history.csv's columns: the window statistics, the phase, then every participant's window
+  // metrics of the first window as NAME.key (a key that appears only later is not recorded).
+  void open_history(const WindowStats& s) {
+    auto columns = WindowStats::csv_columns();
+    columns.push_back("phase");
+    for (int k = 0; k < 2; ++k)
+      for (const auto& [key, v] : (k == 0 ? s.first : s.second).metrics) {
+        (void)v;
+        metric_columns_.emplace_back(k, key);
+        columns.push_back((k == 0 ? s.first : s.second).name + "." + key);
+      }
+    history_.emplace(history_path_, columns, append_history_);
+  }
+
   // history.csv, totals, the next window's size, progress.
   void record(const PlannedWindow& w, const WindowStats& s) {
+    if (!history_) open_history(s);
     std::vector<double> row = s.csv_row();
     row.push_back(double(w.phase));
+    for (const auto& [stats, key] : metric_columns_) {
+      const auto& m = (stats == 0 ? s.first : s.second).metrics;
+      const auto it = m.find(key);
+      row.push_back(it == m.end() ? std::nan("") : it->second);
+    }
     history_->row(row);
     totals_.add(s, scheme_->name().rfind("parallel", 0) == 0);
     if (adaptive_) {
@@ -405,7 +424,10 @@ class CouplerRun {
   std::optional<fsi::CouplerTransport> transport_;
   std::optional<PeerParticipant> first_, second_;
   std::unique_ptr<CouplingScheme> scheme_;
-  std::optional<fsi::CsvWriter> history_;
+  std::optional<fsi::CsvWriter> history_;  // opened at the first window (its metric columns)
+  fs::path history_path_;
+  bool append_history_ = false;
+  std::vector<std::pair<int, std::string>> metric_columns_;  // (0 first / 1 second, key)
   LoopState st_;
   double t_start_ = 0.0;                      // s, where this run (or restart) began
   std::size_t phase_of_last_window_ = ~std::size_t(0);  // none yet: a restart resends the settings

@@ -128,6 +128,7 @@ void CouplingScheme::finish(Participant& p, InterfaceData& out, ParticipantWindo
   stats.substeps = std::int64_t(result.substeps);
   stats.substeps_total += std::int64_t(result.substeps);
   stats.suggested_dt = result.suggested_dt;
+  stats.metrics = result.metrics;
   check_blowup(out, p.name(), request, sender);
 }
 

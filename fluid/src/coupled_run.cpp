@@ -10,7 +10,7 @@
 #include <string>
 
 #include "fluid/checkpoint.hpp"
-#include "fluid/coupled_traction.hpp"
+#include "fluid/coupled_interface.hpp"
 #include "fluid/driver.hpp"
 #include "fluid/field_output.hpp"
 #include "fluid/run_config.hpp"
@@ -27,40 +27,58 @@ namespace fs = std::filesystem;
 
 class CoupledFluid final : public fsi::CoupledSolver {
  public:
-  CoupledFluid(std::unique_ptr<FluidDriver> driver, std::string name, fs::path out_dir)
+  CoupledFluid(std::unique_ptr<FluidDriver> driver, std::string name, fs::path out_dir,
+               const InterfaceSettings& interface, const IbmSettings& ibm)
       : owned_driver_(std::move(driver)),
         driver_(*owned_driver_),
         name_(std::move(name)),
         out_dir_(std::move(out_dir)),
-        sampler_(driver_.grid(), driver_.config().settings,
-                 {driver_.config().bc.periodic(0), driver_.config().bc.periodic(1),
-                  driver_.config().bc.periodic(2)}) {}
+        interface_(driver_, interface, ibm) {}
 
   fsi::InterfaceData& incoming() override { return markers_; }
   double time() const override { return driver_.state().time; }
   double stable_dt() const override { return driver_.next_dt(); }
   double suggested_window() const override { return driver_.next_dt(); }
-  void save() override { saved_ = driver_.state(); }  // same-size vectors: a copy, no allocation
-  void restore() override { driver_.state() = saved_; }
+  void save() override {
+    saved_ = driver_.state();  // same-size vectors: a copy, no allocation
+    interface_.save();
+  }
+  void restore() override {
+    driver_.state() = saved_;
+    interface_.restore();
+  }
+  // Schedule-phase settings: frozen_markers = true|false (a rigid phase keeps its markers).
   void apply_setting(const std::string& key, const std::string& value) override {
-    // schedule phases: none for the fluid yet
-    throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value + ")");
+    if (key != "frozen_markers")
+      throw fsi::UserError("fsi-fluid knows the phase setting \"frozen_markers\" (true|false), not \"" + key +
+                           "\" (" + key + "=" + value + ")");
+    if (value != "true" && value != "false")
+      throw fsi::UserError("phase setting fluid.frozen_markers must be true or false, got \"" + value + "\"");
+    interface_.set_frozen(value == "true");
   }
 
   void advance(const fsi::Window& w) override {
+    interface_.begin_window(markers_, w.command.t0, w.command.t1);
     for (std::int64_t k = 0; k < w.substeps; ++k) driver_.advance(w.dt);
     driver_.state().time = w.command.t1;  // the window edge exactly (no drift from summing dt)
-    sample(w.command);
+    interface_.end_window(w.command, out_);
     steps_total_ += w.substeps;
     t_now_ = w.command.t1;
   }
   const fsi::InterfaceData& outgoing(const fsi::AdvanceCommand&) override { return out_; }
-  void window_metrics(fsi::MetricMap& m) override { m["max_divergence"] = driver_.diagnostics().max_divergence; }
+  void window_metrics(fsi::MetricMap& m) override {
+    m["max_divergence"] = driver_.diagnostics().max_divergence;
+    interface_.window_metrics(m);
+  }
 
   void write_checkpoint(const fs::path& dir) override {
     fsi::fluid::write_checkpoint(dir / (name_ + ".h5"), driver_.state(), driver_.grid(), driver_.comm());
+    interface_.write_checkpoint(dir / interface_file());
   }
-  void read_checkpoint(const fs::path& dir) override { driver_.prepare(dir / (name_ + ".h5")); }
+  void read_checkpoint(const fs::path& dir) override {
+    driver_.prepare(dir / (name_ + ".h5"));
+    interface_.read_checkpoint(dir / interface_file());
+  }
   void finish(fsi::MetricMap& m) override {
     stop_metrics(m);
     final_fields();
@@ -72,62 +90,20 @@ class CoupledFluid final : public fsi::CoupledSolver {
   }
 
  private:
-  // Tractions at the markers inside this rank's block, in the order of send_fields.
-  void sample(const fsi::AdvanceCommand& a) {
-    if (out_.fields() != a.send_fields) out_.set_fields(a.send_fields);
-    const std::size_t n = markers_.size();
-    std::size_t owned = 0;
-    const double* pos = nullptr;
-    const double* nrm = nullptr;
-    const double* area = nullptr;
-    if (n > 0) {
-      pos = markers_.field("position").data();
-      nrm = markers_.field("normal").data();
-      area = markers_.field("area").data();
-      for (std::size_t h = 0; h < n; ++h)
-        if (sampler_.owns({pos[3 * h], pos[3 * h + 1], pos[3 * h + 2]})) ++owned;
-    }
-    out_.resize(owned);
-    out_.time = a.t1;
-    const int ti = out_.field_index("traction");
-    for (std::size_t f = 0; f < out_.fields().size(); ++f)
-      if (int(f) != ti)
-        throw fsi::UserError("fsi-fluid sends only \"traction:3\", not \"" + out_.fields()[f].name +
-                             "\"");
-    if (ti >= 0 && out_.fields()[std::size_t(ti)].components != 3)
-      throw fsi::UserError("fsi-fluid sends traction with 3 components (\"traction:3\")");
-    force_ = {0.0, 0.0, 0.0};
-    std::size_t k = 0;
-    for (std::size_t h = 0; h < n; ++h) {
-      const std::array<double, 3> x{pos[3 * h], pos[3 * h + 1], pos[3 * h + 2]};
-      if (!sampler_.owns(x)) continue;
-      const auto t =
-          sampler_.traction(driver_.state(), x, {nrm[3 * h], nrm[3 * h + 1], nrm[3 * h + 2]});
-      out_.ids()[k] = markers_.ids()[h];
-      if (ti >= 0) {
-        auto tr = out_.field(std::size_t(ti));
-        for (int c = 0; c < 3; ++c) tr[3 * k + std::size_t(c)] = t[std::size_t(c)];
-      }
-      for (int c = 0; c < 3; ++c) force_[std::size_t(c)] += t[std::size_t(c)] * area[h];
-      ++k;
-    }
-    markers_last_ = n;
-  }
-
   void stop_metrics(fsi::MetricMap& metrics) {
-    std::array<double, 3> f{};
-    MPI_Allreduce(force_.data(), f.data(), 3, MPI_DOUBLE, MPI_SUM, driver_.comm());
+    const std::array<double, 3>& f = interface_.force();
     const auto& d = driver_.diagnostics();
     metrics["force_x"] = f[0];
     metrics["force_y"] = f[1];
     metrics["force_z"] = f[2];
-    metrics["markers"] = double(markers_last_);
+    metrics["markers"] = double(interface_.marker_count());
     metrics["steps_total"] = double(steps_total_);
     metrics["t_final"] = t_now_;
     metrics["max_divergence"] = d.max_divergence;
     metrics["kinetic_energy"] = d.kinetic_energy;
     metrics["flow_rate"] = d.flow_rate;
     metrics["step_seconds"] = driver_.step_seconds();
+    interface_.window_metrics(metrics);  // the last window's IBM force/torque, probe force, slip
   }
 
   // output.fields_every = 0 means "only at the end", as in a standalone run (the driver writes the
@@ -138,17 +114,21 @@ class CoupledFluid final : public fsi::CoupledSolver {
     fields.write(driver_.state());
   }
 
+  std::string interface_file() const {
+    int rank = 0;
+    MPI_Comm_rank(driver_.comm(), &rank);
+    return name_ + "_interface_r" + std::to_string(rank) + ".bin";
+  }
+
   std::unique_ptr<FluidDriver> owned_driver_;
   FluidDriver& driver_;
   std::string name_;
   fs::path out_dir_;
-  TractionSampler sampler_;
+  CoupledInterface interface_;
   FluidState saved_;
   fsi::InterfaceData markers_, out_;
   std::int64_t steps_total_ = 0;
-  std::size_t markers_last_ = 0;
   double t_now_ = 0.0;
-  std::array<double, 3> force_{};  // N, Σ t A over this rank's markers of the last window
 };
 
 }  // namespace
@@ -179,7 +159,9 @@ int coupled_main(const fsi::ProgramArgs& args) {
                               [&](fsi::Participant& link) {
                                 auto driver = std::make_unique<FluidDriver>(config, link.comm(), out);
                                 driver->prepare();
-                                return std::make_unique<CoupledFluid>(std::move(driver), name, out);
+                                return std::make_unique<CoupledFluid>(
+                                    std::move(driver), name, out, read_interface_settings(scene.table("fluid.interface")),
+                                    read_ibm_settings(scene.table("fluid.ibm")));
                               });
 }
 

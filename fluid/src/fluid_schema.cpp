@@ -85,6 +85,19 @@ const fsi::config::Schema& fluid_schema() {
            {"probe_length", Type::Real, "2.0", "Δ",
             "Normal-probe length from the nominal surface to the tip, in grid spacings.", 0.5, 4.0},
        }},
+      {"fluid.interface",
+       "The fluid's side of a coupled run: what the solid's surface markers do to the flow and "
+       "which traction goes back.",
+       {
+           {"immersed_boundary", Type::Bool, "true", "",
+            "Force the flow with the markers (two-way coupling); false: the markers only sample the "
+            "flow (one-way)."},
+           {"traction", Type::String, "\"probe\"", "",
+            "Traction per marker: the normal probe (fluid.ibm.probe_length), or sampled at the marker "
+            "by trilinear interpolation (one-way checks).", {}, {}, {"probe", "sample"}},
+           {"frozen_markers", Type::Bool, "false", "",
+            "Keep the first window's markers, at rest (a rigid phase; also a schedule-phase setting)."},
+       }},
   };
   return schema;
 }

@@ -134,6 +134,20 @@ void ImmersedBoundary::apply(Velocity& u, double dt_sub, double time) {
   elapsed_ += dt_sub;
 }
 
+void ImmersedBoundary::save_warm_start(WarmStart& w) const {
+  w.q_prev = q_prev_;
+  w.substep = substep_;
+  w.substep_time = substep_time_;
+  w.ids = previous_ids_;
+}
+
+void ImmersedBoundary::restore_warm_start(const WarmStart& w) {
+  q_prev_ = w.q_prev;
+  substep_ = w.substep;
+  substep_time_ = w.substep_time;
+  previous_ids_ = w.ids;
+}
+
 void ImmersedBoundary::reset_forces() {
   std::fill(impulse_.begin(), impulse_.end(), Vec3{});
   elapsed_ = 0.0;

@@ -68,18 +68,29 @@ class CoupledSolid final : public fsi::CoupledSolver {
   }
 
   // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false.
+  // Schedule-phase settings: breaking = true|false; frozen = true|false (a rigid phase: the solid
+  // is not stepped and costs nothing; its markers stay where they are).
   void apply_setting(const std::string& key, const std::string& value) override {
-    if (key != "breaking")
-      throw fsi::UserError("fsi-solid knows the phase setting \"breaking\" (true|false), not \"" + key + "\"");
+    if (key != "breaking" && key != "frozen")
+      throw fsi::UserError("fsi-solid knows the phase settings \"breaking\" and \"frozen\" (true|false), not \"" +
+                           key + "\"");
     if (value != "true" && value != "false")
-      throw fsi::UserError("phase setting solid.breaking must be true or false, got \"" + value + "\"");
-    solver_.set_breaking(value == "true");
+      throw fsi::UserError("phase setting solid." + key + " must be true or false, got \"" + value + "\"");
+    if (key == "breaking") solver_.set_breaking(value == "true");
+    else frozen_ = value == "true";
   }
 
   void advance(const fsi::Window& w) override {
     const fsi::AdvanceCommand& a = w.command;
     m_.time = a.t0;
     apply_loads(w.received);
+    if (frozen_) {  // not stepped: at rest where it is, the window's loads recorded only
+      m_.time = a.t1;
+      for (auto* v : {&m_.vx, &m_.vy, &m_.vz}) std::fill(v->begin(), v->end(), 0.0);
+      for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
+      fill_markers(a);
+      return;
+    }
     m_.dt = w.limit;  // the integrator takes w.substeps equal steps to t1 with this limit
     const long steps = solver_.advance(a.t1);
     for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
@@ -276,6 +287,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
   std::array<double, 3> force_{};         // N, Σ t A over the owned markers of the last window
   std::array<double, 3> impulse_{}, impulse_saved_{};  // N s, Σ over windows of force_ (t1 − t0)
   std::size_t loaded_ = 0;
+  bool frozen_ = false;  // phase setting: not stepped
   long substeps_total_ = 0;
 };
 

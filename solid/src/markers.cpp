@@ -73,9 +73,6 @@ bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
   }
   for (std::size_t k = 0; k < mk.particle.size(); ++k) {
     const auto i = std::size_t(mk.particle[k]);
-    mk.x[k] = m.x[i];
-    mk.y[k] = m.y[i];
-    mk.z[k] = m.z[i];
     mk.vx[k] = m.vx[i];
     mk.vy[k] = m.vy[i];
     mk.vz[k] = m.vz[i];
@@ -90,6 +87,12 @@ bool update_markers(SolidModel& m, SurfaceMarkers& mk) {
     mk.ny[k] = a[1] / len;
     mk.nz[k] = a[2] / len;
     mk.area[k] = len;
+    // At the particle centre, Δ_s/2 inside the lattice's cube-face surface: on the Stokes sphere
+    // array (tests/verification/fsi) this staircase body then drags 5% more than the smooth
+    // sphere of the same radius, against 23% with the markers on the cube faces.
+    mk.x[k] = m.x[i];
+    mk.y[k] = m.y[i];
+    mk.z[k] = m.z[i];
   }
   return rebuild;
 }

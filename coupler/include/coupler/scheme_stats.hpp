@@ -1,6 +1,7 @@
 #pragma once
 // What one coupling window reports, one row of history.csv.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct ParticipantWindowStats {
   std::int64_t substeps = 0;     // substeps of the accepted (last) iteration
   std::int64_t substeps_total = 0;  // summed over iterations
   double suggested_dt = 0.0;     // from the last iteration; 0 = no limit
+  std::map<std::string, double> metrics;  // Done.metrics of the last iteration (history columns)
 };
 
 struct WindowStats {

@@ -82,6 +82,17 @@ class ImmersedBoundary final : public ForcingHook {
   // marker if given), slip of `s.vel` at the forcing points, marker count. Collective.
   const IbmDiagnostics& diagnostics(const FluidState& s, std::span<const Vec3> tractions = {});
 
+  // The warm start (each RK3 substep's Q_h of the previous step, per marker, this rank's values):
+  // saved and restored with the fluid state for implicit coupling iterations and checkpoints.
+  struct WarmStart {
+    std::array<std::vector<Vec3>, 3> q_prev;
+    int substep = 0;
+    double substep_time = -1e300;
+    std::vector<std::int64_t> ids;
+  };
+  void save_warm_start(WarmStart& w) const;  // copies (no allocation once sized)
+  void restore_warm_start(const WarmStart& w);
+
   const MarkerSet& markers() const { return markers_; }
   std::span<const Vec3> forcing_positions() const { return forcing_x_; }
   const IbmSettings& settings() const { return settings_; }

@@ -46,7 +46,7 @@ for name in ("never", "later"):
 rep.check("never_broken_bonds", res["never"][2].get("solid.broken_bonds", -1), 0, 0, "equal")
 rep.check("later_broken_bonds", res["later"][2].get("solid.broken_bonds", -1), 1, 0, "at_least")
 rep.value("later_broken_bonds", res["later"][2].get("solid.broken_bonds", -1))
-for name, msg in (("bad_solid_key", "fsi-solid knows the phase setting"), ("bad_fluid_key", "fsi-fluid has no phase setting")):
+for name, msg in (("bad_solid_key", "fsi-solid knows the phase setting"), ("bad_fluid_key", "fsi-fluid knows the phase setting")):
     rc, text, _ = res[name]
     rep.check(f"{name}_fails", 1 if rc != 0 else 0, 1, 0, "equal")
     rep.check(f"{name}_message", 1 if msg in text else 0, 1, 0, "equal")

@@ -7,7 +7,8 @@
 //   in the reference frame, mapped by Nanson's formula a = det(F) F^{-T} a0 with F the local
 //   deformation gradient from the intact face bonds (central or one-sided differences). So a
 //   uniform pressure p gives the exact force −p A n on a corner or edge particle, and normals
-//   turn with the body.
+//   turn with the body. Its position is the particle centre (the seed's convention: half a
+//   spacing inside the cube faces; the immersed boundary retracts it by fluid.ibm.retraction).
 // Particles whose exposed faces cancel (a one-particle-thin sheet) carry no net vector area
 // and are left out. Clamped and nomarker particles are never markers. The marker set is
 // recomputed when bonds broke since this set was built (SolidModel::bond_epoch); positions and
@@ -22,7 +23,7 @@ class SolidModel;
 struct SurfaceMarkers {
   std::vector<std::int32_t> particle;  // owned local index
   std::vector<std::int64_t> id;        // global particle id (stable across windows)
-  std::vector<double> x, y, z;         // m
+  std::vector<double> x, y, z;         // m, the particle centre
   std::vector<double> vx, vy, vz;      // m/s
   std::vector<double> nx, ny, nz;      // outward unit normal
   std::vector<double> area;            // m^2

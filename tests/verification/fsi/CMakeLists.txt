@@ -1,0 +1,5 @@
+# Two-way FSI through the coupler (fsi-fluid's immersed boundary + fsi-rigid / fsi-solid).
+add_test(NAME verification_fsi_sphere_array
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sphere_array.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/sphere_array)
+set_tests_properties(verification_fsi_sphere_array PROPERTIES LABELS "verification" TIMEOUT 600 RUN_SERIAL TRUE)
