@@ -103,8 +103,10 @@ BondPass finish_pass(SolidModel& m, const BondPass& pass) {
 }
 }  // namespace
 
-BondPass compute_bond_forces(SolidModel& m) {
-  return finish_pass(m, m.params.breaking ? bond_loop<true>(m, nullptr, m.n_own) : bond_loop<false>(m, nullptr, m.n_own));
+BondPass compute_bond_forces(SolidModel& m, bool breaking) {
+  return finish_pass(m, breaking ? bond_loop<true>(m, nullptr, m.n_own) : bond_loop<false>(m, nullptr, m.n_own));
 }
+
+BondPass compute_bond_forces(SolidModel& m) { return compute_bond_forces(m, m.params.breaking); }
 
 }  // namespace fsi::solid

@@ -12,12 +12,20 @@
 namespace fsi::solid {
 
 namespace {
-constexpr char kMagic[8] = {'F', 'S', 'I', 'S', 'O', 'L', '1', '\0'};
+// Version 2 adds the quasi-static state: motion per particle (eroded ones), the last solved
+// load and its flags. Version 1 files (dynamic runs) are still read.
+constexpr char kMagic1[8] = {'F', 'S', 'I', 'S', 'O', 'L', '1', '\0'};
+constexpr char kMagic[8] = {'F', 'S', 'I', 'S', 'O', 'L', '2', '\0'};
 
 struct Header {
   char magic[8];
   std::int64_t n_global, n_bonds, step, broken;
   double time, fracture_energy;
+};
+
+struct HeaderV2 {
+  std::int64_t solved, solved_broke_checked, dt_break_level;
+  double dt_limit;
 };
 
 // Gathers a per-rank array into `out` on rank 0 (concatenated in rank order).
@@ -56,11 +64,20 @@ void write_checkpoint(const SolidModel& m, const std::filesystem::path& path) {
     h.time = m.time;
     h.fracture_energy = fe;
     out.write(reinterpret_cast<const char*>(&h), sizeof(h));
+    const HeaderV2 h2{m.solved ? 1 : 0, m.solved_broke_checked ? 1 : 0, m.dt_break_level, m.dt_limit};
+    out.write(reinterpret_cast<const char*>(&h2), sizeof(h2));
   }
   for (const auto* a : {&m.x, &m.y, &m.z, &m.vx, &m.vy, &m.vz}) {
     gather(m, a->data(), m.n_own, buf);
     if (m.rank == 0) out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(buf.size() * sizeof(double)));
   }
+  for (const auto* a : {&m.solved_ex, &m.solved_ey, &m.solved_ez}) {
+    gather(m, a->data(), m.n_own, buf);
+    if (m.rank == 0) out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(buf.size() * sizeof(double)));
+  }
+  std::vector<Motion> mbuf;
+  gather(m, m.motion.data(), m.n_own, mbuf);
+  if (m.rank == 0) out.write(reinterpret_cast<const char*>(mbuf.data()), std::streamsize(mbuf.size() * sizeof(Motion)));
   gather(m, m.bonds.w.data(), nb, wbuf);
   if (m.rank == 0) {
     out.write(reinterpret_cast<const char*>(wbuf.data()), std::streamsize(wbuf.size() * sizeof(float)));
@@ -76,8 +93,11 @@ void read_checkpoint(SolidModel& m, const std::filesystem::path& path) {
   in.read(reinterpret_cast<char*>(&h), sizeof(h));
   std::int64_t nb = std::int64_t(m.bonds.size()), nb_g = 0;
   MPI_Allreduce(&nb, &nb_g, 1, MPI_INT64_T, MPI_SUM, m.comm);
-  if (!in || std::memcmp(h.magic, kMagic, 8) != 0)
+  const bool v2 = in && std::memcmp(h.magic, kMagic, 8) == 0;
+  if (!in || (!v2 && std::memcmp(h.magic, kMagic1, 8) != 0))
     throw UserError("solid.restart: '" + path.string() + "' is not a solid checkpoint");
+  HeaderV2 h2{0, 0, 0, m.dt_limit};
+  if (v2) in.read(reinterpret_cast<char*>(&h2), sizeof(h2));
   if (h.n_global != std::int64_t(m.lattice.size()) || h.n_bonds != nb_g)
     throw UserError("solid.restart: checkpoint '" + path.string() +
                     "' was written for another geometry / spacing / horizon");
@@ -88,6 +108,24 @@ void read_checkpoint(SolidModel& m, const std::filesystem::path& path) {
     std::copy(buf.begin() + std::ptrdiff_t(m.block.first), buf.begin() + std::ptrdiff_t(m.block.first + m.n_own),
               a->begin());
   }
+  if (v2) {
+    for (auto* a : {&m.solved_ex, &m.solved_ey, &m.solved_ez}) {
+      in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(N * sizeof(double)));
+      std::copy(buf.begin() + std::ptrdiff_t(m.block.first),
+                buf.begin() + std::ptrdiff_t(m.block.first + m.n_own), a->begin());
+    }
+    std::vector<Motion> mbuf(N);
+    in.read(reinterpret_cast<char*>(mbuf.data()), std::streamsize(N * sizeof(Motion)));
+    for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
+      m.motion[i] = mbuf[std::size_t(m.block.first) + i];
+      if (m.motion[i] == Motion::Eroded) m.marker_allowed[i] = 0;
+    }
+  }
+  m.dt_limit = h2.dt_limit;  // the stable step refreshed by breaking (SolidModel::refresh_stable_dt)
+  m.dt_break_level = std::int32_t(h2.dt_break_level);
+  if (m.params.dt <= 0.0) m.dt = m.params.dt_safety * m.dt_limit;
+  m.solved = h2.solved != 0;
+  m.solved_broke_checked = h2.solved_broke_checked != 0;
   // Bond weights: this rank's bonds start after those of the lower ranks.
   std::int64_t first_bond = 0;
   MPI_Exscan(&nb, &first_bond, 1, MPI_INT64_T, MPI_SUM, m.comm);

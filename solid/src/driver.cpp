@@ -15,6 +15,8 @@
 #include "fsi/solid/diagnostics.hpp"
 #include "fsi/solid/integrator.hpp"
 #include "fsi/solid/model.hpp"
+#include "fsi/solid/quasi_static.hpp"
+#include "fsi/solid/solver.hpp"
 #include "fsi/solid/particle_output.hpp"
 #include "fsi/solid/schema.hpp"
 #include "fsi/timer.hpp"
@@ -62,7 +64,7 @@ void run(const Args& args, MPI_Comm comm) {
   wall.start();
   SolidModel model(params, comm);
   if (!restart.empty()) read_checkpoint(model, restart);
-  VelocityVerlet verlet(model);
+  std::unique_ptr<Integrator> integrator = make_integrator(model);
   ParticleOutput output(model, out_dir);
   std::unique_ptr<CsvWriter> history;
   if (rank == 0)
@@ -83,14 +85,16 @@ void run(const Args& args, MPI_Comm comm) {
   };
   if (rank == 0)
     std::cout << "fsi-solid: " << model.lattice.size() << " particles, " << model.bonds.size()
-              << " directed bonds on rank 0, dt = " << model.dt << " s (limit " << model.dt_limit << " s)\n";
+              << " directed bonds on rank 0, dt = " << model.dt << " s (limit " << model.dt_limit << " s, Silling–Askari " << model.dt_silling_askari << " s)\n";
   record();
   double next_out = out_every > 0.0 ? model.time + out_every : t_end;
   double next_ckpt = ckpt_every > 0.0 ? model.time + ckpt_every : 2.0 * t_end + 1.0;
   if (restart.empty()) output.write();
   while (model.time < t_end * (1.0 - 1e-14)) {
-    const double t_next = std::min({t_end, next_out, next_ckpt, model.time + double(diag_every) * model.dt});
-    verlet.advance(t_next);
+    // Quasi-static: one window per output / checkpoint / end time (the loads are constant).
+    const double t_diag = params.quasi_static ? t_end : model.time + double(diag_every) * model.dt;
+    const double t_next = std::min({t_end, next_out, next_ckpt, t_diag});
+    integrator->advance(t_next);
     record();
     if (model.time >= next_out * (1.0 - 1e-14)) {
       output.write();
@@ -105,11 +109,20 @@ void run(const Args& args, MPI_Comm comm) {
   if (rank == 0)
     std::cout << "fsi-solid: reached t = " << model.time << " s in " << model.step << " steps, "
               << wall.seconds() << " s wall\n";
-  const auto& tm = verlet.timers();
-  if (rank == 0)
+  if (const auto* verlet = dynamic_cast<const VelocityVerlet*>(integrator.get()); verlet && rank == 0) {
+    const auto& tm = verlet->timers();
     std::cout << "fsi-solid: time breakdown (s): integrate " << tm.integrate.seconds() << ", exchange "
               << tm.exchange.seconds() << ", bonds " << tm.bonds.seconds() << ", contact " << tm.contact.seconds()
               << ", guard " << tm.guard.seconds() << "\n";
+  }
+  if (const auto* qs = dynamic_cast<const QuasiStatic*>(integrator.get())) {
+    const auto& st = qs->stats();
+    const auto eroded = model.global_eroded_particles();
+    if (rank == 0)
+      std::cout << "fsi-solid: quasi-static: " << st.windows << " windows, " << st.solves << " solves, " << st.skipped
+                << " skipped, " << st.passes_total << " bond passes, break-cap hits " << st.break_cap_hits
+                << ", eroded " << eroded << " particles (" << double(eroded) * model.volume << " m^3)\n";
+  }
 }
 }  // namespace
 

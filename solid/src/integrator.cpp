@@ -10,16 +10,17 @@
 
 namespace fsi::solid {
 
-VelocityVerlet::VelocityVerlet(SolidModel& model) : m_(model) {
+Integrator::Integrator(SolidModel& model) : m_(model) {
   for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
     m_.ex[i] = m_.bx[i];
     m_.ey[i] = m_.by[i];
     m_.ez[i] = m_.bz[i];
   }
-  compute_forces();
 }
 
-void VelocityVerlet::set_external_force(std::span<const double> fx, std::span<const double> fy,
+VelocityVerlet::VelocityVerlet(SolidModel& model) : Integrator(model) { compute_forces(); }
+
+void Integrator::set_external_force(std::span<const double> fx, std::span<const double> fy,
                                         std::span<const double> fz) {
   if (fx.size() != std::size_t(m_.n_own) || fy.size() != fx.size() || fz.size() != fx.size())
     throw UserError("solid: external force arrays must have one entry per owned particle");
@@ -72,6 +73,7 @@ void VelocityVerlet::step(double h) {
         vz[i] = vz[i] * damp1 + hh * inv_rho * (m.fz[i] + m.ez[i]);
         break;
       case Motion::Clamped:
+      case Motion::Eroded:
         vx[i] = vy[i] = vz[i] = 0.0;
         break;
       case Motion::Prescribed:
@@ -115,6 +117,7 @@ long VelocityVerlet::advance(double t1) {
   }
   m_.time = t1;
   check_blowup(h);  // every window ends checked
+  m_.refresh_stable_dt();
   return steps;
 }
 

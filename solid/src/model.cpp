@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "fsi/error.hpp"
+#include "fsi/solid/stability.hpp"
 #include "fsi/solid/surface_correction.hpp"
 
 namespace fsi::solid {
@@ -110,7 +111,8 @@ SolidModel::SolidModel(SolidParams prm, MPI_Comm c) : params(std::move(prm)), co
   x = X0;
   y = Y0;
   z = Z0;
-  for (auto* v : {&vx, &vy, &vz, &fx, &fy, &fz, &ex, &ey, &ez, &damage, &pvx, &pvy, &pvz, &bx, &by, &bz})
+  for (auto* v : {&vx, &vy, &vz, &fx, &fy, &fz, &ex, &ey, &ez, &damage, &pvx, &pvy, &pvz, &bx, &by, &bz, &solved_ex,
+                  &solved_ey, &solved_ez})
     v->assign(no, 0.0);
   motion.assign(no, Motion::Free);
   marker_allowed.assign(no, 1);
@@ -216,13 +218,26 @@ double SolidModel::stable_dt() const {
   return std::sqrt(2.0 * material.density / global);
 }
 
+double SolidModel::power_iteration_dt(int iterations) {
+  double lambda = bond_operator_lambda_max(*this, stiff_mode, iterations, false);
+  if (params.contact)  // Gershgorin bound of the contact springs (stability.hpp)
+    lambda += 2.0 * kContactSprings * contact_stiffness(*this) * volume / material.horizon / material.density;
+  if (!(lambda > 0.0)) return dt_silling_askari;  // no free particle with a bond: nothing to resolve
+  return round_down_20_bits(2.0 / std::sqrt(lambda));
+}
+
 void SolidModel::choose_dt() {
-  dt_limit = stable_dt();
+  std::int64_t nb = std::int64_t(bonds.size());
+  MPI_Allreduce(&nb, &n_bonds_global, 1, MPI_INT64_T, MPI_SUM, comm);
+  dt_silling_askari = stable_dt();
+  dt_limit = params.silling_askari_dt ? dt_silling_askari : power_iteration_dt(params.dt_power_iterations);
+  dt_break_level = 0;
   if (params.dt > 0.0) {
     if (params.dt > dt_limit && !params.allow_unstable_dt) {
       std::ostringstream msg;
-      msg << "solid.dt = " << params.dt << " s exceeds the stable limit " << dt_limit
-          << " s (Silling–Askari); lower it, set dt = 0 for automatic, or set allow_unstable_dt = true";
+      msg << "solid.dt = " << params.dt << " s exceeds the stable limit " << dt_limit << " s ("
+          << (params.silling_askari_dt ? "Silling–Askari" : "2/ω_max of the bond operator")
+          << "); lower it, set dt = 0 for automatic, or set allow_unstable_dt = true";
       throw UserError(msg.str());
     }
     dt = params.dt;
@@ -233,10 +248,35 @@ void SolidModel::choose_dt() {
   }
 }
 
+bool SolidModel::refresh_stable_dt() {
+  if (params.silling_askari_dt || params.quasi_static || !params.breaking) return false;
+  const std::int64_t broken = global_broken_bonds();
+  const double first = 0.01 * double(n_bonds_global);
+  const std::int32_t level =
+      double(broken) < first ? 0 : 1 + std::int32_t(std::floor(std::log2(double(broken) / first)));
+  if (level <= dt_break_level) return false;
+  dt_break_level = level;
+  const double limit = power_iteration_dt(params.dt_power_iterations);
+  if (!(limit > dt_limit)) return false;
+  const double old = dt;
+  dt_limit = limit;
+  if (params.dt <= 0.0) dt = params.dt_safety * dt_limit;
+  return dt != old;
+}
+
 std::int64_t SolidModel::global_broken_bonds() const {
   std::int64_t g = 0;
   MPI_Allreduce(&broken_bonds, &g, 1, MPI_INT64_T, MPI_SUM, comm);
   return g;
 }
 
+}  // namespace fsi::solid
+
+namespace fsi::solid {
+std::int64_t SolidModel::global_eroded_particles() const {
+  std::int64_t n = 0, g = 0;
+  for (auto mo : motion) n += mo == Motion::Eroded ? 1 : 0;
+  MPI_Allreduce(&n, &g, 1, MPI_INT64_T, MPI_SUM, comm);
+  return g;
+}
 }  // namespace fsi::solid

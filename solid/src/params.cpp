@@ -29,6 +29,14 @@ SolidParams params_from_scene(const config::Scene& scene) {
   p.dt_safety = t.real("dt_safety");
   p.allow_unstable_dt = t.boolean("allow_unstable_dt");
   p.blowup_velocity = t.real("blowup_velocity");
+  p.quasi_static = t.string("dynamics") == "quasi-static";
+  p.silling_askari_dt = t.string("stable_step") == "silling_askari";
+  p.dt_power_iterations = int(t.integer("dt_power_iterations"));
+  const config::Table q = scene.table("solid.quasi_static");
+  p.qs.method = q.string("method") == "adr" ? QuasiStaticParams::Method::Adr : QuasiStaticParams::Method::NewtonCg;
+  p.qs.tolerance = q.real("tolerance");
+  p.qs.max_iterations = int(q.integer("max_iterations"));
+  p.qs.break_iterations = int(q.integer("break_iterations"));
   p.geometry = geometry_from_tables(t.tables("shape"));
   p.regions = regions_from_tables(t.tables("region"));
   for (const auto& w : t.tables("wall")) {

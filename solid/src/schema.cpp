@@ -48,7 +48,15 @@ const config::Schema& solid_schema() {
          0.0},
         {"contact_skin", Type::Real, "0.3", "", "contact list skin as a fraction of Δ_s", 0.0, 2.0},
         {"damping", Type::Real, "0.0", "1/s", "mass-proportional viscous damping α: f = -ρ α v", 0.0},
-        {"dt", Type::Real, "0.0", "s", "time step (0 = dt_safety × Silling–Askari limit)", 0.0},
+        {"dynamics", Type::String, "\"dynamic\"", "", "dynamic: velocity Verlet sub-cycling; quasi-static: "
+                                                    "equilibrium under each window's load ([solid.quasi_static])",
+         {}, {}, {"dynamic", "quasi-static"}},
+        {"dt", Type::Real, "0.0", "s", "time step (0 = dt_safety × the stable limit)", 0.0},
+        {"stable_step", Type::String, "\"power_iteration\"", "", "stable limit: 2/ω_max of the linearised "
+                                                                  "bond operator, or the Silling–Askari bound "
+                                                                  "(≈ 0.5× it)",
+         {}, {}, {"power_iteration", "silling_askari"}},
+        {"dt_power_iterations", Type::Int, "100", "", "power iterations for ω_max (fixed count)", 1, 100000},
         {"dt_safety", Type::Real, "0.8", "", "safety factor on the stable step", 0.0, 10.0, {}, true},
         {"allow_unstable_dt", Type::Bool, "false", "", "accept dt or dt_safety above the stable limit"},
         {"t_end", Type::Real, "0.0", "s", "standalone run: end time", 0.0},
@@ -78,7 +86,19 @@ const config::Schema& solid_schema() {
                  {{"point", Type::RealList, "[0.0, 0.0, 0.0]", "m", "a point on the wall"},
                   {"normal", Type::RealList, "[0.0, 1.0, 0.0]", "", "normal pointing into the solid side"}},
                  true};
-    return config::Schema{solid, shape, region, wall};
+    Section qs{"solid.quasi_static", "Quasi-static mode (solid.dynamics = \"quasi-static\"): per window the "
+                                     "displacement balancing bonds, clamp and loads.",
+               {{"method", Type::String, "\"newton_cg\"", "", "newton_cg: modified Newton, block-Jacobi CG on the "
+                                                              "reference-linearised bond operator; adr: adaptive "
+                                                              "dynamic relaxation (Kilic & Madenci 2010)",
+                 {}, {}, {"newton_cg", "adr"}},
+                {"tolerance", Type::Real, "1e-8", "", "‖residual‖ ≤ tolerance · ‖load‖ over free particles; a load "
+                                                     "changed by less (relative) is not re-solved",
+                 0.0, 0.1, {}, true},
+                {"max_iterations", Type::Int, "20000", "", "bond passes per equilibrium solve before giving up", 1},
+                {"break_iterations", Type::Int, "100", "", "break + re-equilibrate rounds per window (cap); particles "
+                                                             "cut free from the clamp are eroded", 1}}};
+    return config::Schema{solid, qs, shape, region, wall};
   }();
   return schema;
 }

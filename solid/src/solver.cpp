@@ -1,12 +1,18 @@
 #include "fsi/solid/solver.hpp"
 
 #include "fsi/error.hpp"
+#include "fsi/solid/quasi_static.hpp"
 
 namespace fsi::solid {
 
+std::unique_ptr<Integrator> make_integrator(SolidModel& model) {
+  if (model.params.quasi_static) return std::make_unique<QuasiStatic>(model);
+  return std::make_unique<VelocityVerlet>(model);
+}
+
 SolidSolver::SolidSolver(SolidParams params, MPI_Comm comm)
     : model_(std::move(params), comm),
-      verlet_(model_),
+      integrator_(make_integrator(model_)),
       fx_(std::size_t(model_.n_own), 0.0),
       fy_(std::size_t(model_.n_own), 0.0),
       fz_(std::size_t(model_.n_own), 0.0) {}
@@ -33,7 +39,7 @@ void SolidSolver::set_marker_tractions(std::span<const double> tx, std::span<con
     fy_[i] = ty[k] * a;
     fz_[i] = tz[k] * a;
   }
-  verlet_.set_external_force(fx_, fy_, fz_);
+  integrator_->set_external_force(fx_, fy_, fz_);
 }
 
 void SolidSolver::save_state(State& s) const {
@@ -45,7 +51,17 @@ void SolidSolver::save_state(State& s) const {
   s.vy = model_.vy;
   s.vz = model_.vz;
   s.w = model_.bonds.w;
+  s.motion = model_.motion;
+  s.marker_allowed = model_.marker_allowed;
+  s.solved_ex = model_.solved_ex;
+  s.solved_ey = model_.solved_ey;
+  s.solved_ez = model_.solved_ez;
+  s.solved = model_.solved;
+  s.solved_broke_checked = model_.solved_broke_checked;
   s.time = model_.time;
+  s.dt = model_.dt;
+  s.dt_limit = model_.dt_limit;
+  s.dt_break_level = model_.dt_break_level;
   s.step = model_.step;
   s.broken = model_.broken_bonds;
   s.fracture_energy = model_.fracture_energy_local;
@@ -59,13 +75,23 @@ void SolidSolver::restore_state(const State& s) {
   model_.vy = s.vy;
   model_.vz = s.vz;
   model_.bonds.w = s.w;
+  model_.motion = s.motion;
+  model_.marker_allowed = s.marker_allowed;
+  model_.solved_ex = s.solved_ex;
+  model_.solved_ey = s.solved_ey;
+  model_.solved_ez = s.solved_ez;
+  model_.solved = s.solved;
+  model_.solved_broke_checked = s.solved_broke_checked;
   model_.time = s.time;
+  model_.dt = s.dt;
+  model_.dt_limit = s.dt_limit;
+  model_.dt_break_level = s.dt_break_level;
   model_.step = s.step;
   model_.broken_bonds = s.broken;
   model_.fracture_energy_local = s.fracture_energy;
   ++model_.bond_epoch;
   model_.contact.xb.clear();
-  verlet_.compute_forces();  // same state -> the same forces, bit for bit
+  integrator_->compute_forces();  // same state -> the same forces, bit for bit
 }
 
 }  // namespace fsi::solid

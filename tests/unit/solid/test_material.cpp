@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "fsi/error.hpp"
 #include "fsi/solid/bond_kernel.hpp"
 #include "fsi/solid/diagnostics.hpp"
 #include "fsi/solid/model.hpp"
+#include "fsi/solid/stability.hpp"
 #include "fsi/solid/surface_correction.hpp"
 #include "scene_helpers.hpp"
 
@@ -57,10 +59,41 @@ TEST(SolidStableStep, SillingAskariFormulaForTheFullFamily) {
   SolidModel m(test::params_from_text(test::box_scene(7, 7, 7)), MPI_COMM_WORLD);
   double sum = 0.0;
   for (double inv : m.stencil.inv_length) sum += m.material.c * m.volume * inv;
-  EXPECT_NEAR(m.dt_limit, std::sqrt(2.0 * m.material.density / sum), 1e-12 * m.dt_limit);
-  EXPECT_NEAR(m.dt, 0.8 * m.dt_limit, 1e-15);
+  EXPECT_NEAR(m.dt_silling_askari, std::sqrt(2.0 * m.material.density / sum), 1e-12 * m.dt_silling_askari);
   // DESIGN.md: for m = 3 the limit is about δ √(ρ/(12E)).
-  EXPECT_NEAR(m.dt_limit / (3e-3 * std::sqrt(2500.0 / 12e9)), 1.0, 0.05);
+  EXPECT_NEAR(m.dt_silling_askari / (3e-3 * std::sqrt(2500.0 / 12e9)), 1.0, 0.05);
+  SolidModel sa(test::params_from_text(test::box_scene(7, 7, 7), {"solid.stable_step=\"silling_askari\""}),
+                MPI_COMM_WORLD);
+  EXPECT_EQ(sa.dt_limit, sa.dt_silling_askari);
+  EXPECT_NEAR(sa.dt, 0.8 * sa.dt_limit, 1e-15);
+}
+
+TEST(SolidStableStep, PowerIterationLimitIsTheSharpVerletLimit) {
+  SolidModel m(test::params_from_text(test::box_scene(7, 7, 7)), MPI_COMM_WORLD);
+  // 2/ω_max with 100 iterations against a well converged 2000-iteration estimate (from below:
+  // the Rayleigh quotient underestimates ω_max, so the 100-iteration step is at most slightly
+  // larger), rounded down to 20 bits.
+  const double sharp = linear_stability_dt(m, 2000);
+  EXPECT_GE(m.dt_limit, sharp * (1.0 - 1e-5));
+  EXPECT_LE(m.dt_limit, sharp * 1.02);
+  EXPECT_EQ(m.dt_limit, round_down_20_bits(m.dt_limit));
+  EXPECT_NEAR(m.dt, 0.8 * m.dt_limit, 1e-15);
+  EXPECT_GT(m.dt_limit / m.dt_silling_askari, 1.5);  // the gain over Silling–Askari
+  // A user step between the Silling–Askari bound and the true limit is accepted now, one just
+  // above the true limit refused.
+  const double between = 0.5 * (m.dt_silling_askari + m.dt_limit);
+  auto dt_key = [](double dt) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "solid.dt=" << dt;
+    return o.str();
+  };
+  EXPECT_NO_THROW(SolidModel(test::params_from_text(test::box_scene(7, 7, 7), {dt_key(between)}),
+                             MPI_COMM_WORLD));
+  EXPECT_THROW(SolidModel(test::params_from_text(test::box_scene(7, 7, 7),
+                                                 {dt_key(1.01 * m.dt_limit)}),
+                          MPI_COMM_WORLD),
+               fsi::UserError);
 }
 
 TEST(SolidStableStep, UserStepAboveTheLimitIsRefused) {

@@ -1,11 +1,13 @@
 // Energy conservation and stability of the solid's velocity Verlet (issue 4, "Energy").
 // Undamped, unbroken free vibration of a block excited by a smooth velocity field: the secular
 // drift of the total energy (mean over the last 10% of the steps vs the first 10%, which
-// removes Verlet's bounded O(h²) oscillation) must stay below 1e-5 over 1e4 steps. Stability:
-// the sharp Verlet limit 2/ω_max of the linearised bond operator (power iteration) — a run at
-// 0.9x it stays bounded, a run at 1.2x blows up and the guard catches it. The Silling–Askari
-// step used by default is checked to be below the sharp limit (conservative), and how runs at
-// 0.9x / 1.2x of it behave is reported.
+// removes Verlet's bounded O(h²) oscillation) must stay below 1e-5 over 1e4 steps. Stability
+// (issue 8): the limit the solid uses, 2/ω_max of the linearised bond operator from
+// solid.dt_power_iterations power iterations — a run at 0.9x it stays bounded, a run at 1.2x
+// blows up and the guard catches it; it agrees with a 4x longer power iteration within 2%.
+// The Silling–Askari bound is checked to be below it (conservative), the gain
+// solid_dynamic_dt_over_silling_askari is reported, and how runs at 0.9x / 1.2x of the
+// Silling–Askari bound behave.
 #include <cmath>
 #include <numeric>
 
@@ -22,8 +24,7 @@ namespace {
 const config::Section kVerify{"verify", "energy case",
                               {{"steps", config::Type::Int, "10000", "", "steps of the conservation run"},
                                {"velocity", config::Type::Real, "0.1", "m/s", "amplitude of the initial field"},
-                               {"stability_steps", config::Type::Int, "3000", "", "steps of each stability run"},
-                               {"power_iterations", config::Type::Int, "400", "", "for ω_max"}}};
+                               {"stability_steps", config::Type::Int, "3000", "", "steps of each stability run"}}};
 
 void excite(SolidModel& m, double a) {
   const double L = 8e-3;
@@ -87,11 +88,15 @@ int main(int argc, char** argv) {
     metrics.value("steps", double(steps));
     metrics.value("dt_s", m.dt);
 
-    const double dt_sa = m.dt_limit;
-    const double dt_sharp = linear_stability_dt(m, int(vt.integer("power_iterations")));
+    const double dt_sa = m.dt_silling_askari;
+    const double dt_sharp = m.dt_limit;  // what the solid uses
+    const double dt_converged = linear_stability_dt(m, 4 * p.dt_power_iterations);
     metrics.value("dt_silling_askari_s", dt_sa);
     metrics.value("dt_sharp_s", dt_sharp);
+    metrics.value("dt_sharp_4x_iterations_s", dt_converged);
+    metrics.add({"sharp_limit_vs_4x_iterations", dt_sharp / dt_converged, 1.0, 0.02});
     metrics.add({"silling_askari_conservative", dt_sa / dt_sharp, 1.0, 0.0, Check::Kind::AtMost});
+    metrics.value("solid_dynamic_dt_over_silling_askari", dt_sharp / dt_sa);
     const long ss = long(vt.integer("stability_steps"));
     double g09 = 0, g12 = 0, gs09 = 0, gs12 = 0;
     const bool b09 = blows_up(p, 0.9 * dt_sharp, ss, a, g09);

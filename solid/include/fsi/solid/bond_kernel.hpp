@@ -18,5 +18,8 @@ struct BondPass {
 // Overwrites m.fx/fy/fz with the bond force densities and m.damage; breaks bonds when
 // m.params.breaking. Updates m.broken_bonds, m.fracture_energy_local, m.bonds_changed.
 BondPass compute_bond_forces(SolidModel& m);
+// The same with breaking on or off regardless of m.params.breaking (quasi-static solves
+// equilibrate without breaking, then break in a separate pass).
+BondPass compute_bond_forces(SolidModel& m, bool breaking);
 
 }  // namespace fsi::solid

@@ -1,7 +1,8 @@
 #pragma once
 // Checkpoints: positions, velocities and bond weights in global-id order (bond rows are sorted
 // by partner id and ranks own contiguous id blocks, so the concatenated rank arrays are the
-// global arrays), plus time, step and the broken-bond counters. Rank 0 writes one binary file
+// global arrays), plus time, step, the broken-bond counters, the stable step in use and the
+// quasi-static state (eroded particles, last solved load). Rank 0 writes one binary file
 // atomically (temporary + rename). A restart rebuilds the model from the scene, reads the file
 // (any rank count) and recomputes the forces from the restored state, which reproduces the
 // forces of the uninterrupted run bit for bit: the same positions and bond weights give the

@@ -4,6 +4,7 @@
 // (bond forces), contact (repulsion), integrator (velocity Verlet), diagnostics, markers.
 #include <mpi.h>
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -20,6 +21,14 @@ namespace fsi::solid {
 struct Wall {
   Vec3 point{};
   Vec3 normal{0.0, 1.0, 0.0};  // unit, pointing into the solid side
+};
+
+// solid.quasi_static.* (quasi_static.hpp documents the method).
+struct QuasiStaticParams {
+  enum class Method { NewtonCg, Adr } method = Method::NewtonCg;
+  double tolerance = 1e-8;     // ‖residual‖ ≤ tolerance · ‖load‖ (free particles)
+  int max_iterations = 20000;  // bond passes (linearised or full) per equilibrium solve
+  int break_iterations = 100;  // break / re-equilibrate rounds per window
 };
 
 struct SolidParams {
@@ -43,6 +52,10 @@ struct SolidParams {
   double dt = 0.0;                  // s, 0 = automatic
   double dt_safety = 0.8;
   bool allow_unstable_dt = false;
+  bool silling_askari_dt = false;  // stable step: Silling–Askari bound instead of power iteration
+  int dt_power_iterations = 100;   // power iterations for ω_max (cold start)
+  bool quasi_static = false;       // solid.dynamics = "quasi-static"
+  QuasiStaticParams qs;
   double blowup_velocity = 0.5;  // |v| dt / Δ_s limit
   Geometry geometry;
   std::vector<Region> regions;
@@ -64,7 +77,9 @@ struct BondList {
   double bytes_per_bond() const;
 };
 
-enum class Motion : std::uint8_t { Free = 0, Clamped = 1, Prescribed = 2 };
+// Eroded: a fragment cut free from the clamp, removed from the quasi-static body (held in place,
+// no bonds that matter, no markers).
+enum class Motion : std::uint8_t { Free = 0, Clamped = 1, Prescribed = 2, Eroded = 3 };
 
 class SolidModel {
  public:
@@ -76,7 +91,11 @@ class SolidModel {
   Stencil stencil;
   double volume = 0.0;  // particle volume (m^3)
   double dt = 0.0;      // time step in use (s)
-  double dt_limit = 0.0;  // Silling–Askari limit incl. contact (s)
+  double dt_limit = 0.0;  // stable limit in use incl. contact (s): 2/ω_max or Silling–Askari
+  double dt_silling_askari = 0.0;  // the Silling–Askari bound (s), for comparison
+  std::array<std::vector<double>, 3> stiff_mode;  // power-iteration scratch
+  std::int32_t dt_break_level = 0;  // breaking level the limit was computed at (refresh_stable_dt)
+  std::int64_t n_bonds_global = 0;  // directed bonds at construction, all ranks
 
   MPI_Comm comm = MPI_COMM_NULL;
   int rank = 0, nranks = 1;
@@ -101,6 +120,12 @@ class SolidModel {
   GhostExchange contact_exchange;  // contact ghosts (rebuilt with the contact list)
   ContactList contact;
 
+  // Quasi-static mode: the external load of the last equilibrium solve (n_own; the skip test
+  // compares against it, checkpoints carry it) and whether one was made.
+  std::vector<double> solved_ex, solved_ey, solved_ez;
+  bool solved = false;
+  bool solved_broke_checked = false;  // that solve ended with a breaking check that broke nothing
+
   double time = 0.0;
   std::int64_t step = 0;
   std::int64_t broken_bonds = 0;     // directed bonds broken on this rank
@@ -114,9 +139,18 @@ class SolidModel {
   void finish_exchange_positions();
   // Silling–Askari limit: min_i √(2ρ / Σ_j (c |ω|/|ξ|) V_j [+ contact springs]), all ranks.
   double stable_dt() const;
-  // Sets dt from params (refuses a user dt above the limit unless allowed).
+  // 2/ω_max of the linearised bond operator (+ contact bound), rounded down to 20 bits
+  // (stability.hpp), from a cold start.
+  double power_iteration_dt(int iterations);
+  // Sets dt_limit and dt from params (refuses a user dt above the limit unless allowed).
   void choose_dt();
+  // Breaking lowers ω_max. Whenever the broken bonds pass 1%, 2%, 4%, ... of all bonds
+  // (dt_break_level), the limit is recomputed (the same cold power iteration, so it is a
+  // function of the bond weights and restarts reproduce it; the larger of old and new is
+  // kept) and an automatic dt follows it. Returns true when dt changed. Collective.
+  bool refresh_stable_dt();
   std::int64_t global_broken_bonds() const;
+  std::int64_t global_eroded_particles() const;  // Motion::Eroded, all ranks
 };
 
 }  // namespace fsi::solid

@@ -4,13 +4,15 @@
 //   markers()                 the fluid-facing particles (recomputed when bonds broke),
 //   set_marker_tractions(t)   fluid tractions (Pa) at those markers -> force densities
 //                             F = t A / V on the marker particles (DESIGN.md §4),
-//   advance(t1)               sub-cycle to the window end,
+//   advance(t1)               to the window end by the scene's integrator: sub-cycled
+//                             velocity Verlet, or one quasi-static equilibrium (quasi_static.hpp),
 //   save_state()/restore_state()  in-memory state for implicit schemes that repeat a window
 //                             (restoring gives bit-identical re-runs),
 //   set_breaking(on)          schedule phases (elastic without / with bond breaking).
 #include <mpi.h>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -20,6 +22,9 @@
 
 namespace fsi::solid {
 
+// The integrator the scene asks for (solid.dynamics).
+std::unique_ptr<Integrator> make_integrator(SolidModel& model);
+
 class SolidSolver {
  public:
   SolidSolver(SolidParams params, MPI_Comm comm);
@@ -27,7 +32,7 @@ class SolidSolver {
   const SurfaceMarkers& markers();
   // Tractions in the order of the last markers() call; one entry per marker on this rank.
   void set_marker_tractions(std::span<const double> tx, std::span<const double> ty, std::span<const double> tz);
-  long advance(double t1) { return verlet_.advance(t1); }
+  long advance(double t1) { return integrator_->advance(t1); }
   double time() const { return model_.time; }
   double dt() const { return model_.dt; }
   void set_breaking(bool on) { model_.params.breaking = on; }
@@ -35,18 +40,23 @@ class SolidSolver {
   struct State {
     std::vector<double> x, y, z, vx, vy, vz;
     std::vector<float> w;
-    double time = 0.0, fracture_energy = 0.0;
+    std::vector<Motion> motion;  // eroded particles (quasi-static)
+    std::vector<std::uint8_t> marker_allowed;
+    std::vector<double> solved_ex, solved_ey, solved_ez;  // quasi-static: last solved load
+    double time = 0.0, fracture_energy = 0.0, dt = 0.0, dt_limit = 0.0;
     std::int64_t step = 0, broken = 0;
+    std::int32_t dt_break_level = 0;
+    bool solved = false, solved_broke_checked = false;
   };
   void save_state(State& s) const;
   void restore_state(const State& s);
 
   SolidModel& model() { return model_; }
-  VelocityVerlet& integrator() { return verlet_; }
+  Integrator& integrator() { return *integrator_; }
 
  private:
   SolidModel model_;
-  VelocityVerlet verlet_;
+  std::unique_ptr<Integrator> integrator_;
   SurfaceMarkers markers_;
   std::vector<double> fx_, fy_, fz_;  // marker force densities scattered to owned particles
 };

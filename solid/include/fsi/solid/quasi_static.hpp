@@ -1,0 +1,65 @@
+#pragma once
+// Quasi-static integrator (solid.dynamics = "quasi-static", issue 8): advance(t1) replaces the
+// wave dynamics of one window by the equilibrium under the window's load —
+//   1. skip: when no particle is prescribed to move, the last solve's breaking check matches the
+//      current setting and ‖f_ext − f_ext,solved‖ ≤ tol ‖f_ext‖, nothing is solved (counted as
+//      skipped);
+//   2. prescribed particles move by v_p (t1 − t0); the free ones are solved for equilibrium
+//      (equilibrium.hpp), warm-started from the last window's positions;
+//   3. breaking (when on): one pass breaks every bond beyond s0 at once; if any broke, the
+//      fragments cut free from the anchors are eroded (fragments.hpp) and the body is
+//      re-equilibrated; repeated until nothing breaks or solid.quasi_static.break_iterations
+//      rounds (a window that hits the cap is counted). A solve that does not converge while
+//      bonds beyond s0 remain is followed by the break pass all the same (the damaged body
+//      cannot carry the load as it is); the state in which nothing more breaks must converge;
+//   4. velocities = (x(t1) − x(t0)) / (t1 − t0) (what the fluid's markers see).
+// Everything it needs to continue is in SolidModel (positions, bond weights, motion incl. eroded
+// particles, the solved load), so save/restore and checkpoints of the model cover it. A solve
+// that fails to converge within max_iterations is a user error (the message says which keys to
+// change); a non-finite residual a blow-up.
+#include <memory>
+#include <vector>
+
+#include "fsi/solid/equilibrium.hpp"
+#include "fsi/solid/integrator.hpp"
+#include "fsi/timer.hpp"
+
+namespace fsi::solid {
+
+class QuasiStatic final : public Integrator, private ForceEvaluator {
+ public:
+  explicit QuasiStatic(SolidModel& model);
+  void compute_forces() override;  // without breaking
+  long advance(double t1) override;
+
+  struct Stats {
+    long windows = 0, solves = 0, skipped = 0;
+    long passes_total = 0, passes_last = 0;  // bond passes (full + linearised)
+    long outer_last = 0;                     // Newton steps / ADR steps of the last window
+    long break_rounds_last = 0, break_cap_hits = 0;
+    double residual_last = 0.0;              // ‖r‖/r_ref of the last solve
+    std::int64_t broken_last = 0;            // directed bonds broken in the last window
+    std::int64_t eroded_particles = 0;       // all ranks, since construction
+    double eroded_volume = 0.0;              // m^3
+  };
+  const Stats& stats() const { return stats_; }
+  struct Timers {
+    Stopwatch solve, breaking, fragments;
+  };
+  const Timers& timers() const { return timers_; }
+
+ private:
+  void forces_no_breaking() override;
+  bool load_unchanged() const;
+  std::int64_t break_pass();
+  bool solve_once();  // true when converged
+  [[noreturn]] void fail_unconverged() const;
+
+  std::unique_ptr<EquilibriumSolver> solver_;
+  std::vector<double> x_prev_, y_prev_, z_prev_, label_;
+  bool prescribed_moves_ = false;  // some particle has a non-zero prescribed velocity (all ranks)
+  Stats stats_;
+  Timers timers_;
+};
+
+}  // namespace fsi::solid

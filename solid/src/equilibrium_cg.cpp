@@ -1,0 +1,159 @@
+// Modified Newton with block-Jacobi CG on the reference-linearised bond operator
+// (equilibrium.hpp). The preconditioner is rebuilt when bonds changed (bond_epoch).
+#include <algorithm>
+#include <cmath>
+
+#include "fsi/solid/bond_stiffness.hpp"
+#include "fsi/solid/equilibrium.hpp"
+
+namespace fsi::solid {
+
+namespace {
+
+using Field = std::array<std::vector<double>, 3>;
+
+class NewtonCg final : public EquilibriumSolver {
+ public:
+  static constexpr int kHalvings = 6;
+  static constexpr double kGrowth = 1e3;
+  static constexpr long kMaxNewtonSteps = 100;  // the small strains need ~5-20
+  NewtonCg(SolidModel& m, ForceEvaluator& forces) : m_(m), forces_(forces) {
+    const auto nl = std::size_t(m.n_local), no = std::size_t(m.n_own);
+    for (int c = 0; c < 3; ++c) {
+      r_[std::size_t(c)].assign(no, 0.0);
+      res_[std::size_t(c)].assign(no, 0.0);
+      z_[std::size_t(c)].assign(no, 0.0);
+      q_[std::size_t(c)].assign(no, 0.0);
+      du_[std::size_t(c)].assign(no, 0.0);
+      p_[std::size_t(c)].assign(nl, 0.0);
+    }
+  }
+
+  EquilibriumResult solve(double tol, long max_passes) override {
+    EquilibriumResult out;
+    if (precond_epoch_ != m_.bond_epoch + 1) {  // +1: epoch 0 never matches a fresh solver
+      inverse_diagonal_blocks(m_, inv6_);
+      precond_epoch_ = m_.bond_epoch + 1;
+    }
+    double rn = 0.0, ref = 0.0;
+    if (start_solve(m_, forces_, r_, out, rn, ref)) return out;
+    const std::size_t no = std::size_t(m_.n_own);
+    while (rn > tol * ref && out.passes < max_passes) {
+      const double eta = std::clamp(0.3 * tol * ref / rn, 1e-3, 0.5);
+      out.passes += cg(eta, max_passes - out.passes);
+      // Backtracking: the residual's 2-norm may rise on a good step (a slender beam's first
+      // step raises it ~25x; the iteration then converges), but a step that multiplies it by
+      // more than kGrowth (large rotations of a damaged body, where the reference tangent is
+      // a poor one) is halved (x_old + du/2, /4, ...), at most kHalvings times.
+      const double rn_old = rn;
+      double applied = 0.0, target = 1.0;  // fraction of du in x now / to try next
+      bool stalled = false;
+      for (int h = 0;; ++h) {
+        const double delta = target - applied;
+        for (std::size_t i = 0; i < no; ++i) {
+          m_.x[i] += delta * du_[0][i];
+          m_.y[i] += delta * du_[1][i];
+          m_.z[i] += delta * du_[2][i];
+        }
+        applied = target;
+        forces_.forces_no_breaking();
+        ++out.passes;
+        rn = std::sqrt(equilibrium_residual(m_, r_));
+        if (std::isfinite(rn) && rn < kGrowth * rn_old) break;
+        if (h == kHalvings) {  // no acceptable step along du: back to x_old and stop
+          for (std::size_t i = 0; i < no; ++i) {
+            m_.x[i] -= applied * du_[0][i];
+            m_.y[i] -= applied * du_[1][i];
+            m_.z[i] -= applied * du_[2][i];
+          }
+          forces_.forces_no_breaking();
+          ++out.passes;
+          rn = std::sqrt(equilibrium_residual(m_, r_));
+          stalled = true;
+          break;
+        }
+        target *= 0.5;
+      }
+      ++out.outer;
+      if (!std::isfinite(rn) || stalled || out.outer >= kMaxNewtonSteps) break;
+    }
+    out.residual_rel = rn / ref;
+    out.converged = rn <= tol * ref;
+    return out;
+  }
+
+ private:
+  void precondition(const Field& in, Field& out) const {
+    for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+      const double* a = &inv6_[6 * i];
+      const double x = in[0][i], y = in[1][i], z = in[2][i];
+      out[0][i] = a[0] * x + a[3] * y + a[4] * z;
+      out[1][i] = a[3] * x + a[1] * y + a[5] * z;
+      out[2][i] = a[4] * x + a[5] * y + a[2] * z;
+    }
+  }
+
+  double dot(const Field& a, const Field& b) const {
+    double s = 0.0;
+    for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i)
+      s += a[0][i] * b[0][i] + a[1][i] * b[1][i] + a[2][i] * b[2][i];
+    return global_sum(m_, s);
+  }
+
+  // K du = r to ‖res‖ ≤ eta ‖r‖ (du = 0 start); returns the linearised passes used.
+  long cg(double eta, long budget) {
+    const std::size_t no = std::size_t(m_.n_own);
+    for (int c = 0; c < 3; ++c) {
+      std::fill(du_[std::size_t(c)].begin(), du_[std::size_t(c)].end(), 0.0);
+      std::copy(r_[std::size_t(c)].begin(), r_[std::size_t(c)].end(), res_[std::size_t(c)].begin());
+    }
+    precondition(res_, z_);
+    for (int c = 0; c < 3; ++c) std::copy(z_[std::size_t(c)].begin(), z_[std::size_t(c)].end(), p_[std::size_t(c)].begin());
+    double rz = dot(res_, z_);
+    const double stop2 = eta * eta * dot(res_, res_);
+    long it = 0;
+    while (it < budget) {
+      apply_bond_stiffness(m_, {p_[0].data(), p_[1].data(), p_[2].data()}, {q_[0].data(), q_[1].data(), q_[2].data()});
+      ++it;
+      double loc[1] = {0.0};
+      for (std::size_t i = 0; i < no; ++i) loc[0] += p_[0][i] * q_[0][i] + p_[1][i] * q_[1][i] + p_[2][i] * q_[2][i];
+      const double pq = global_sum(m_, loc[0]);
+      if (!(pq > 0.0)) break;
+      const double alpha = rz / pq;
+      double rr_loc = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        auto& d = du_[std::size_t(c)];
+        auto& e = res_[std::size_t(c)];
+        const auto& pc = p_[std::size_t(c)];
+        const auto& qc = q_[std::size_t(c)];
+        for (std::size_t i = 0; i < no; ++i) {
+          d[i] += alpha * pc[i];
+          e[i] -= alpha * qc[i];
+          rr_loc += e[i] * e[i];
+        }
+      }
+      if (global_sum(m_, rr_loc) <= stop2) break;
+      precondition(res_, z_);
+      const double rz_new = dot(res_, z_);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      for (int c = 0; c < 3; ++c)
+        for (std::size_t i = 0; i < no; ++i) p_[std::size_t(c)][i] = z_[std::size_t(c)][i] + beta * p_[std::size_t(c)][i];
+    }
+    return it;
+  }
+
+  SolidModel& m_;
+  ForceEvaluator& forces_;
+  std::vector<double> inv6_;
+  std::uint64_t precond_epoch_ = 0;
+  Field r_, res_, z_, q_, du_, p_;  // p_ has ghost slots (n_local)
+};
+
+}  // namespace
+
+std::unique_ptr<EquilibriumSolver> make_newton_cg(SolidModel& m, ForceEvaluator& forces) {
+  return std::make_unique<NewtonCg>(m, forces);
+}
+
+}  // namespace fsi::solid

@@ -1,0 +1,167 @@
+#include "fsi/solid/quasi_static.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "fsi/error.hpp"
+#include "fsi/solid/bond_kernel.hpp"
+#include "fsi/solid/contact.hpp"
+#include "fsi/solid/fragments.hpp"
+#include "fsi/solid/model.hpp"
+
+namespace fsi::solid {
+
+QuasiStatic::QuasiStatic(SolidModel& model)
+    : Integrator(model), solver_(make_equilibrium_solver(model.params.qs.method, model, *this)) {
+  const auto no = std::size_t(m_.n_own);
+  x_prev_.assign(no, 0.0);
+  y_prev_.assign(no, 0.0);
+  z_prev_.assign(no, 0.0);
+  label_.assign(std::size_t(m_.n_local), 0.0);
+  int anchors = 0, moves = 0;
+  for (std::size_t i = 0; i < no; ++i) {
+    anchors += m_.motion[i] == Motion::Clamped || m_.motion[i] == Motion::Prescribed;
+    moves |= m_.motion[i] == Motion::Prescribed && (m_.pvx[i] != 0.0 || m_.pvy[i] != 0.0 || m_.pvz[i] != 0.0);
+  }
+  int g[2] = {0, 0}, l[2] = {anchors, moves};
+  MPI_Allreduce(l, g, 2, MPI_INT, MPI_MAX, m_.comm);
+  if (!g[0])
+    throw UserError("solid.dynamics = \"quasi-static\" needs a clamp or velocity region ([[solid.region]] type = "
+                    "\"clamp\"): a body held nowhere has no unique equilibrium");
+  prescribed_moves_ = g[1] != 0;
+  compute_forces();
+}
+
+void QuasiStatic::forces_no_breaking() {
+  if (m_.nranks > 1) m_.exchange_positions();
+  compute_bond_forces(m_, false);
+  if (m_.params.contact) {
+    if (contact_needs_rebuild(m_)) build_contact_list(m_);
+    add_contact_forces(m_);
+  }
+}
+
+void QuasiStatic::compute_forces() { forces_no_breaking(); }
+
+bool QuasiStatic::load_unchanged() const {
+  if (!m_.solved || prescribed_moves_ || (m_.params.breaking && !m_.solved_broke_checked)) return false;
+  double loc[2] = {0.0, 0.0}, g[2];
+  for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+    if (m_.motion[i] != Motion::Free) continue;
+    const double d[3] = {m_.ex[i] - m_.solved_ex[i], m_.ey[i] - m_.solved_ey[i], m_.ez[i] - m_.solved_ez[i]};
+    loc[0] += d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    loc[1] += m_.ex[i] * m_.ex[i] + m_.ey[i] * m_.ey[i] + m_.ez[i] * m_.ez[i];
+  }
+  MPI_Allreduce(loc, g, 2, MPI_DOUBLE, MPI_SUM, m_.comm);
+  const double tol = m_.params.qs.tolerance;
+  return g[0] <= tol * tol * g[1];
+}
+
+// Breaks every bond beyond s0 at the current (equilibrium) positions; the ghosts are current
+// from the solve's last force evaluation. Returns the directed bonds broken on all ranks.
+std::int64_t QuasiStatic::break_pass() {
+  const BondPass p = compute_bond_forces(m_, true);
+  if (m_.params.contact) add_contact_forces(m_);
+  std::int64_t g = 0;
+  MPI_Allreduce(&p.newly_broken, &g, 1, MPI_INT64_T, MPI_SUM, m_.comm);
+  return g;
+}
+
+bool QuasiStatic::solve_once() {
+  timers_.solve.start();
+  const EquilibriumResult r = solver_->solve(m_.params.qs.tolerance, m_.params.qs.max_iterations);
+  timers_.solve.stop();
+  stats_.passes_last += r.passes;
+  stats_.outer_last += r.outer;
+  stats_.residual_last = r.residual_rel;
+  ++stats_.solves;
+  if (!std::isfinite(r.residual_rel)) {
+    std::ostringstream msg;
+    msg << "solid blew up in the quasi-static solve at t = " << m_.time << " s (non-finite residual)";
+    throw BlowUpError(msg.str());
+  }
+  return r.converged;
+}
+
+void QuasiStatic::fail_unconverged() const {
+  std::ostringstream msg;
+  msg << "solid: the quasi-static solve at t = " << m_.time << " s stopped at a relative residual of "
+      << stats_.residual_last << ", not solid.quasi_static.tolerance = " << m_.params.qs.tolerance
+      << "; raise solid.quasi_static.max_iterations or the tolerance (a body that fails under its load has no "
+      << "equilibrium: use solid.dynamics = \"dynamic\")";
+  throw UserError(msg.str());
+}
+
+long QuasiStatic::advance(double t1) {
+  const double span = t1 - m_.time;
+  if (span <= 0.0) return 0;
+  const std::size_t no = std::size_t(m_.n_own);
+  ++stats_.windows;
+  stats_.passes_last = stats_.outer_last = stats_.break_rounds_last = 0;
+  stats_.broken_last = 0;
+  if (load_unchanged()) {
+    ++stats_.skipped;
+    std::fill(m_.vx.begin(), m_.vx.end(), 0.0);
+    std::fill(m_.vy.begin(), m_.vy.end(), 0.0);
+    std::fill(m_.vz.begin(), m_.vz.end(), 0.0);
+    m_.time = t1;
+    ++m_.step;
+    return 0;
+  }
+  std::copy(m_.x.begin(), m_.x.begin() + std::ptrdiff_t(no), x_prev_.begin());
+  std::copy(m_.y.begin(), m_.y.begin() + std::ptrdiff_t(no), y_prev_.begin());
+  std::copy(m_.z.begin(), m_.z.begin() + std::ptrdiff_t(no), z_prev_.begin());
+  for (std::size_t i = 0; i < no; ++i)
+    if (m_.motion[i] == Motion::Prescribed) {
+      m_.x[i] += m_.pvx[i] * span;
+      m_.y[i] += m_.pvy[i] * span;
+      m_.z[i] += m_.pvz[i] * span;
+    }
+  // Solve, break, re-solve. A solve that does not converge while bonds beyond s0 remain (the
+  // damaged body cannot carry the load as it is) is followed by the break pass all the same;
+  // only a state in which nothing more breaks must be an equilibrium.
+  m_.solved_broke_checked = m_.params.breaking;
+  for (;;) {
+    const bool converged = solve_once();
+    if (!m_.params.breaking) {
+      if (!converged) fail_unconverged();
+      break;
+    }
+    timers_.breaking.start();
+    const std::int64_t broken = break_pass();
+    timers_.breaking.stop();
+    ++stats_.passes_last;
+    if (broken == 0) {
+      if (!converged) fail_unconverged();
+      break;
+    }
+    stats_.broken_last += broken;
+    timers_.fragments.start();
+    const Erosion e = erode_fragments(m_, label_);
+    timers_.fragments.stop();
+    stats_.eroded_particles += e.particles;
+    stats_.eroded_volume += e.volume;
+    if (++stats_.break_rounds_last >= m_.params.qs.break_iterations) {
+      ++stats_.break_cap_hits;  // bonds beyond s0 may remain: the next window continues
+      m_.solved_broke_checked = false;
+      break;
+    }
+  }
+  stats_.passes_total += stats_.passes_last;
+  std::copy(m_.ex.begin(), m_.ex.end(), m_.solved_ex.begin());
+  std::copy(m_.ey.begin(), m_.ey.end(), m_.solved_ey.begin());
+  std::copy(m_.ez.begin(), m_.ez.end(), m_.solved_ez.begin());
+  m_.solved = true;
+  const double inv = 1.0 / span;
+  for (std::size_t i = 0; i < no; ++i) {
+    const bool moving = m_.motion[i] == Motion::Free || m_.motion[i] == Motion::Prescribed;
+    m_.vx[i] = moving ? (m_.x[i] - x_prev_[i]) * inv : 0.0;
+    m_.vy[i] = moving ? (m_.y[i] - y_prev_[i]) * inv : 0.0;
+    m_.vz[i] = moving ? (m_.z[i] - z_prev_[i]) * inv : 0.0;
+  }
+  m_.time = t1;
+  ++m_.step;
+  return 1;
+}
+
+}  // namespace fsi::solid

@@ -1,0 +1,128 @@
+// Quasi-static integrator (issue 8): velocities from the window's displacement, exact
+// save/restore for repeated implicit windows, bitwise checkpoint restarts, skipped solves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "fsi/error.hpp"
+#include "fsi/solid/checkpoint.hpp"
+#include "fsi/solid/quasi_static.hpp"
+#include "fsi/solid/solver.hpp"
+#include "scene_helpers.hpp"
+
+using namespace fsi::solid;
+
+namespace {
+// A 10 x 4 x 4 bar clamped over its first 3 layers, quasi-static.
+std::string clamped_bar() {
+  return test::box_scene(10, 4, 4) +
+
+         "[[solid.region]]\nname = \"clamp\"\ntype = \"clamp\"\nkind = \"box\"\nmin = [-0.001, -0.001, -0.001]\n"
+         "max = [0.003, 0.005, 0.005]\n";
+}
+std::vector<std::string> qs_settings(std::vector<std::string> more = {}) {
+  more.push_back("solid.dynamics=\"quasi-static\"");
+  more.push_back("solid.quasi_static.tolerance=1e-9");
+  return more;
+}
+// Body force densities (N/m^3) pulling the free end in x and bending it in y, plus, for
+// scale > 0.6, a point load on the far corner particle that tears it off (its bonds break, it
+// is cut free and eroded) while the rest of the bar holds.
+void load(QuasiStatic& qs, const SolidModel& m, double scale) {
+  std::vector<double> fx(std::size_t(m.n_own)), fy(fx.size()), fz(fx.size(), 0.0);
+  for (std::size_t i = 0; i < fx.size(); ++i) {
+    const double s = m.X0[i] > 0.0085 ? scale : 0.0;
+    fx[i] = 4e7 * s;
+    fy[i] = 1e7 * s;
+    if (m.X0[i] > 0.009 && m.Y0[i] > 0.003 && m.Z0[i] > 0.003) fx[i] += 4e10 * std::max(0.0, scale - 0.6);
+  }
+  qs.set_external_force(fx, fy, fz);
+}
+}  // namespace
+
+TEST(SolidQuasiStatic, ReachesEquilibriumAndVelocityIsDisplacementOverWindow) {
+  SolidModel m(test::params_from_text(clamped_bar(), qs_settings({"solid.breaking=false"})), MPI_COMM_WORLD);
+  QuasiStatic qs(m);
+  load(qs, m, 1.0);
+  const auto x0 = m.x;
+  EXPECT_EQ(qs.advance(2e-3), 1);
+  EXPECT_LE(qs.stats().residual_last, 1e-9);
+  double vmax = 0.0;
+  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
+    EXPECT_DOUBLE_EQ(m.vx[i], (m.x[i] - x0[i]) / 2e-3);
+    if (m.motion[i] == Motion::Clamped) {
+      EXPECT_EQ(m.x[i], x0[i]);
+    }
+    vmax = std::max(vmax, std::fabs(m.vx[i]));
+  }
+  EXPECT_GT(vmax, 0.0);
+  // The same load again: skipped, at rest.
+  EXPECT_EQ(qs.advance(4e-3), 0);
+  EXPECT_EQ(qs.stats().skipped, 1);
+  for (double v : m.vx) EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(m.time, 4e-3);
+}
+
+TEST(SolidQuasiStatic, FreeBodyIsRefused) {
+  SolidModel m(test::params_from_text(test::box_scene(4, 4, 4), qs_settings()), MPI_COMM_WORLD);
+  EXPECT_THROW(QuasiStatic qs(m), fsi::UserError);
+}
+
+TEST(SolidQuasiStatic, SaveRestoreRepeatsAWindowBitwiseWithBreaking) {
+  SolidSolver s(test::params_from_text(clamped_bar(), qs_settings({"solid.critical_stretch=1.2e-3"})), MPI_COMM_WORLD);
+  auto& qs = dynamic_cast<QuasiStatic&>(s.integrator());
+  load(qs, s.model(), 0.5);
+  s.advance(1e-3);
+  SolidSolver::State st;
+  s.save_state(st);
+  load(qs, s.model(), 1.0);
+  s.advance(2e-3);
+  ASSERT_GT(s.model().global_broken_bonds(), 0) << "the test should exercise breaking";
+  ASSERT_GT(s.model().global_eroded_particles(), 0) << "and erosion";
+  const auto x1 = s.model().x;
+  const auto v1 = s.model().vy;
+  const auto broken = s.model().global_broken_bonds();
+  const auto eroded = s.model().global_eroded_particles();
+  s.restore_state(st);
+  load(qs, s.model(), 1.0);
+  s.advance(2e-3);
+  EXPECT_EQ(s.model().global_broken_bonds(), broken);
+  EXPECT_EQ(s.model().global_eroded_particles(), eroded);
+  for (std::size_t i = 0; i < std::size_t(s.model().n_own); ++i) {
+    ASSERT_EQ(s.model().x[i], x1[i]);
+    ASSERT_EQ(s.model().vy[i], v1[i]);
+  }
+}
+
+TEST(SolidQuasiStatic, CheckpointRestartIsBitwise) {
+  const auto text = clamped_bar();
+  const auto set = qs_settings({"solid.critical_stretch=1.2e-3"});
+  SolidModel a(test::params_from_text(text, set), MPI_COMM_WORLD);
+  QuasiStatic qa(a);
+  load(qa, a, 0.5);
+  qa.advance(1e-3);
+  const std::filesystem::path file = "solid_unit_qs_checkpoint.bin";
+  write_checkpoint(a, file);
+  qa.advance(2e-3);  // unchanged load: skipped on both
+  EXPECT_EQ(a.global_broken_bonds(), 0);
+  load(qa, a, 1.0);
+  qa.advance(3e-3);
+  ASSERT_GT(a.global_broken_bonds(), 0);
+
+  SolidModel b(test::params_from_text(text, set), MPI_COMM_WORLD);
+  read_checkpoint(b, file);
+  QuasiStatic qb(b);
+  load(qb, b, 0.5);
+  qb.advance(2e-3);
+  EXPECT_EQ(qb.stats().skipped, 1);
+  load(qb, b, 1.0);
+  qb.advance(3e-3);
+  EXPECT_EQ(b.step, a.step);
+  EXPECT_EQ(b.global_broken_bonds(), a.global_broken_bonds());
+  for (std::size_t i = 0; i < std::size_t(a.n_own); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]);
+    ASSERT_EQ(a.vx[i], b.vx[i]);
+    ASSERT_EQ(a.motion[i], b.motion[i]);
+  }
+}
