@@ -9,29 +9,37 @@ namespace fsi::solid {
 void apply_bond_stiffness(SolidModel& m, const std::array<double*, 3>& u, const std::array<double*, 3>& out) {
   double* arrays[3] = {u[0], u[1], u[2]};
   m.exchange.exchange(arrays);
+  // Per stencil offset: a = n / √|ξ|, so that a bond's term is |ω| (a·(u_i − u_j)) a.
+  const std::size_t ns = m.stencil.size();
+  if (m.stiffness_dirs.size() != 3 * ns) {
+    m.stiffness_dirs.resize(3 * ns);
+    for (std::size_t o = 0; o < ns; ++o) {
+      const double inv = m.stencil.inv_length[o], r = std::sqrt(inv) * inv * m.params.spacing;
+      for (std::size_t c = 0; c < 3; ++c) m.stiffness_dirs[3 * o + c] = double(m.stencil.offset[o][c]) * r;
+    }
+  }
+  const double* __restrict dir = m.stiffness_dirs.data();
   const std::size_t no = std::size_t(m.n_own);
   const double cV = m.material.c * m.volume;
-  const double h = m.params.spacing;
   const double* __restrict ux = u[0];
   const double* __restrict uy = u[1];
   const double* __restrict uz = u[2];
+  const std::int32_t* __restrict nbr = m.bonds.nbr.data();
+  const std::uint16_t* __restrict off = m.bonds.off.data();
+  const float* __restrict wb = m.bonds.w.data();
   for (std::size_t i = 0; i < no; ++i) {
     double ax = 0.0, ay = 0.0, az = 0.0;
     if (m.motion[i] == Motion::Free) {
       const double uxi = ux[i], uyi = uy[i], uzi = uz[i];
-      const auto b0 = std::size_t(m.bonds.row[i]), b1 = std::size_t(m.bonds.row[i + 1]);
-      for (std::size_t b = b0; b < b1; ++b) {
-        const double w = std::fabs(double(m.bonds.w[b]));
-        const auto j = std::size_t(m.bonds.nbr[b]);
-        const auto o = m.bonds.off[b];
-        const auto& d = m.stencil.offset[o];
-        const double inv = m.stencil.inv_length[o];
-        const double nx = d[0] * inv * h, ny = d[1] * inv * h, nz = d[2] * inv * h;
-        const double proj = nx * (uxi - ux[j]) + ny * (uyi - uy[j]) + nz * (uzi - uz[j]);
-        const double k = w * inv * proj;
-        ax += k * nx;
-        ay += k * ny;
-        az += k * nz;
+      const auto b0 = std::int64_t(m.bonds.row[i]), b1 = std::int64_t(m.bonds.row[i + 1]);
+#pragma omp simd reduction(+ : ax, ay, az)
+      for (std::int64_t b = b0; b < b1; ++b) {
+        const std::int32_t j = nbr[b];
+        const double* a = dir + 3 * std::size_t(off[b]);
+        const double k = std::fabs(double(wb[b])) * (a[0] * (uxi - ux[j]) + a[1] * (uyi - uy[j]) + a[2] * (uzi - uz[j]));
+        ax += k * a[0];
+        ay += k * a[1];
+        az += k * a[2];
       }
     }
     out[0][i] = cV * ax;

@@ -94,6 +94,7 @@ class SolidModel {
   double dt_limit = 0.0;  // stable limit in use incl. contact (s): 2/ω_max or Silling–Askari
   double dt_silling_askari = 0.0;  // the Silling–Askari bound (s), for comparison
   std::array<std::vector<double>, 3> stiff_mode;  // power-iteration scratch
+  std::vector<double> stiffness_dirs;  // n/√|ξ| per stencil offset (bond_stiffness.cpp), lazily
   std::int32_t dt_break_level = 0;  // breaking level the limit was computed at (refresh_stable_dt)
   std::int64_t n_bonds_global = 0;  // directed bonds at construction, all ranks
 

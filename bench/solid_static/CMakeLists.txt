@@ -1,0 +1,2 @@
+add_executable(bench_solid_static bench_solid_static.cpp)
+target_link_libraries(bench_solid_static PRIVATE fsi_solid)
