@@ -26,7 +26,7 @@ function(solid_verify name)  # name [NP n] [LABELS ...] [TIMEOUT s] [ARGS ...]
                        ENVIRONMENT "${solid_mpi_env}")
 endfunction()
 
-foreach(case energy wave static fracture_energy notch decomposition qs_equilibrium qs_fragments qs_beam)
+foreach(case energy wave static fracture_energy notch decomposition qs_equilibrium qs_fragments qs_beam qs_notch)
   add_executable(verify_solid_${case} verify_${case}.cpp)
   target_link_libraries(verify_solid_${case} PRIVATE fsi_solid)
 endforeach()
@@ -55,3 +55,4 @@ solid_verify(qs_equilibrium TEST solid_qs_block_np3 SCENE qs_block NP 3 TIMEOUT 
 solid_verify(qs_fragments TEST solid_qs_fragments SCENE qs_fragments TIMEOUT 60)
 solid_verify(qs_fragments TEST solid_qs_fragments_np3 SCENE qs_fragments NP 3 TIMEOUT 90)
 solid_verify(qs_beam TEST solid_qs_beam SCENE qs_beam TIMEOUT 180)
+solid_verify(qs_notch TEST solid_qs_notch SCENE qs_notch TIMEOUT 120)
