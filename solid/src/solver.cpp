@@ -1,5 +1,7 @@
 #include "fsi/solid/solver.hpp"
 
+#include <algorithm>
+
 #include "fsi/error.hpp"
 #include "fsi/solid/quasi_static.hpp"
 
@@ -16,6 +18,14 @@ SolidSolver::SolidSolver(SolidParams params, MPI_Comm comm)
       fx_(std::size_t(model_.n_own), 0.0),
       fy_(std::size_t(model_.n_own), 0.0),
       fz_(std::size_t(model_.n_own), 0.0) {}
+
+long SolidSolver::advance(double t1, double max_dt) {
+  const double own = model_.dt, limit = model_.dt_limit;
+  if (max_dt > 0.0) model_.dt = std::min(own, max_dt);
+  const long steps = integrator_->advance(t1);
+  if (model_.dt_limit == limit) model_.dt = own;  // else refresh_stable_dt set the new own step
+  return steps;
+}
 
 const SurfaceMarkers& SolidSolver::markers() {
   update_markers(model_, markers_);

@@ -126,3 +126,11 @@ TEST(SolidQuasiStatic, CheckpointRestartIsBitwise) {
     ASSERT_EQ(a.motion[i], b.motion[i]);
   }
 }
+
+TEST(SolidSolverAdvance, MaxDtCapsOneCallAndKeepsTheOwnStep) {
+  SolidSolver s(test::params_from_text(test::box_scene(5, 5, 5)), MPI_COMM_WORLD);
+  const double own = s.dt();
+  EXPECT_EQ(s.advance(4.0 * own, 0.5 * own), 8);  // capped: 8 steps of own/2
+  EXPECT_EQ(s.dt(), own);
+  EXPECT_EQ(s.advance(8.0 * own, 0.0), 4);  // uncapped
+}

@@ -33,6 +33,10 @@ class SolidSolver {
   // Tractions in the order of the last markers() call; one entry per marker on this rank.
   void set_marker_tractions(std::span<const double> tx, std::span<const double> ty, std::span<const double> tz);
   long advance(double t1) { return integrator_->advance(t1); }
+  // The same with the step capped at max_dt (> 0; 0 = no cap) for this call only (a coupler's
+  // Advance.max_dt). The solid's own step is kept — including a larger one that breaking made
+  // possible during the call (SolidModel::refresh_stable_dt) — so callers need not cache it.
+  long advance(double t1, double max_dt);
   double time() const { return model_.time; }
   double dt() const { return model_.dt; }
   void set_breaking(bool on) { model_.params.breaking = on; }
