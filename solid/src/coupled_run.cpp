@@ -55,7 +55,8 @@ class CoupledSolid final : public fsi::CoupledSolver {
   bool by_id() const override { return true; }
   std::span<const std::int64_t> owned_ids() override { return solver_.markers().id; }
   double time() const override { return m_.time; }
-  double stable_dt() const override { return dt_own_; }
+  // Quasi-static: no substep limit (one solve per window whatever its length).
+  double stable_dt() const override { return m_.params.quasi_static ? 0.0 : dt_own_; }
   // suggested_window() = 0: the solid sub-cycles inside any window
 
   void save() override {
@@ -88,6 +89,15 @@ class CoupledSolid final : public fsi::CoupledSolver {
       m_.time = a.t1;
       for (auto* v : {&m_.vx, &m_.vy, &m_.vz}) std::fill(v->begin(), v->end(), 0.0);
       for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
+      fill_markers(a);
+      return;
+    }
+    if (m_.params.quasi_static) {  // one equilibrium solve per window (or none when skipped)
+      substeps_total_ += solver_.advance(a.t1);
+      for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
+      const std::uint64_t epoch = solver_.markers().epoch;
+      if (epoch != loads_epoch_) std::fill(traction_.begin(), traction_.end(), 0.0);
+      traction_.resize(3 * solver_.markers().size());
       fill_markers(a);
       return;
     }
