@@ -119,7 +119,28 @@ toml::table parse_default(const Param& p) {
 
 // Sets root[path] = value, creating tables on the way. Path elements that are integers index
 // into arrays of tables (schedule.phase.1.scheme).
-void set_path(toml::table& root, const std::string& path, toml::node&& value, const std::string& text) {
+// An element of an array of tables is addressed as `a.b[0].c` (toml++'s path syntax) or `a.b.0.c`.
+std::string dotted_indices(const std::string& path, const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] == ']') throw UserError("--set " + text + ": ']' without '[' in '" + path + "'");
+    if (path[i] != '[') {
+      out += path[i];
+      continue;
+    }
+    const std::size_t close = path.find(']', i);
+    const std::string idx = close == std::string::npos ? "" : path.substr(i + 1, close - i - 1);
+    if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos || i == 0 ||
+        (close + 1 < path.size() && path[close + 1] != '.' && path[close + 1] != '['))
+      throw UserError("--set " + text + ": malformed index in '" + path + "' (write a.b[0].c)");
+    out += "." + idx;
+    i = close;
+  }
+  return out;
+}
+
+void set_path(toml::table& root, const std::string& bracketed, toml::node&& value, const std::string& text) {
+  const std::string path = dotted_indices(bracketed, text);
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "fluid/channel_diagnostics.hpp"
 #include "fluid/checkpoint.hpp"
 #include "fluid/coupled_traction.hpp"
 #include "fluid/driver.hpp"
@@ -19,6 +20,7 @@
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
 #include "fsi/serve.hpp"
+#include "fsi/window_metrics_log.hpp"
 
 namespace fsi::fluid {
 
@@ -27,14 +29,16 @@ namespace fs = std::filesystem;
 
 class CoupledFluid final : public fsi::CoupledSolver {
  public:
-  CoupledFluid(std::unique_ptr<FluidDriver> driver, std::string name, fs::path out_dir)
+  CoupledFluid(std::unique_ptr<FluidDriver> driver, std::string name, fs::path out_dir, ChannelPlanes planes)
       : owned_driver_(std::move(driver)),
         driver_(*owned_driver_),
         name_(std::move(name)),
         out_dir_(std::move(out_dir)),
         sampler_(driver_.grid(), driver_.config().settings,
                  {driver_.config().bc.periodic(0), driver_.config().bc.periodic(1),
-                  driver_.config().bc.periodic(2)}) {}
+                  driver_.config().bc.periodic(2)}),
+        planes_(planes),
+        log_(out_dir_ / "window_metrics.csv", !out_dir_.empty() && comm_rank(driver_.comm()) == 0) {}
 
   fsi::InterfaceData& incoming() override { return markers_; }
   double time() const override { return driver_.state().time; }
@@ -55,7 +59,11 @@ class CoupledFluid final : public fsi::CoupledSolver {
     t_now_ = w.command.t1;
   }
   const fsi::InterfaceData& outgoing(const fsi::AdvanceCommand&) override { return out_; }
-  void window_metrics(fsi::MetricMap& m) override { m["max_divergence"] = driver_.diagnostics().max_divergence; }
+  void window_metrics(fsi::MetricMap& m) override {
+    m["max_divergence"] = driver_.diagnostics().max_divergence;
+    channel_window_metrics(m);
+    log_.row(driver_.state().time, m);
+  }
 
   void write_checkpoint(const fs::path& dir) override {
     fsi::fluid::write_checkpoint(dir / (name_ + ".h5"), driver_.state(), driver_.grid(), driver_.comm());
@@ -128,6 +136,26 @@ class CoupledFluid final : public fsi::CoupledSolver {
     metrics["kinetic_energy"] = d.kinetic_energy;
     metrics["flow_rate"] = d.flow_rate;
     metrics["step_seconds"] = driver_.step_seconds();
+    channel_window_metrics(metrics);
+  }
+
+  // [fluid.channel]: Q, plane pressures, Δp, k, k/D² (channel_diagnostics.hpp); collective.
+  void channel_window_metrics(fsi::MetricMap& m) const {
+    if (!planes_.enabled()) return;
+    const auto& cs = driver_.config().settings;
+    const ChannelMetrics c = channel_metrics(driver_.state(), driver_.grid(), cs.rho * cs.nu, planes_,
+                                               driver_.config().bc.periodic(0), driver_.comm());
+    m["channel_flow_rate"] = c.flow_rate;
+    m["channel_p_upstream"] = c.p_upstream;
+    m["channel_p_downstream"] = c.p_downstream;
+    m["channel_pressure_drop"] = c.pressure_drop;
+    m["permeability"] = c.permeability;
+    if (planes_.diameter > 0.0) m["permeability_d2"] = c.permeability_d2;
+  }
+  static int comm_rank(MPI_Comm comm) {
+    int r = 0;
+    MPI_Comm_rank(comm, &r);
+    return r;
   }
 
   // output.fields_every = 0 means "only at the end", as in a standalone run (the driver writes the
@@ -149,6 +177,8 @@ class CoupledFluid final : public fsi::CoupledSolver {
   std::size_t markers_last_ = 0;
   double t_now_ = 0.0;
   std::array<double, 3> force_{};  // N, Σ t A over this rank's markers of the last window
+  ChannelPlanes planes_;
+  fsi::WindowMetricsLog log_;  // OUT/<name>/window_metrics.csv (rank 0)
 };
 
 }  // namespace
@@ -166,6 +196,7 @@ int coupled_main(const fsi::ProgramArgs& args) {
   // The coupler validated the top level; fsi-fluid checks its own sections.
   scene.validate(fluid_program_schema(), {"*"});
   RunConfig config = read_run_config(scene);
+  const ChannelPlanes planes = read_channel_planes(scene, config.length);
   if (args.check) {
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
@@ -179,7 +210,7 @@ int coupled_main(const fsi::ProgramArgs& args) {
                               [&](fsi::Participant& link) {
                                 auto driver = std::make_unique<FluidDriver>(config, link.comm(), out);
                                 driver->prepare();
-                                return std::make_unique<CoupledFluid>(std::move(driver), name, out);
+                                return std::make_unique<CoupledFluid>(std::move(driver), name, out, planes);
                               });
 }
 

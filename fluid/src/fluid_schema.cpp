@@ -71,6 +71,21 @@ const fsi::config::Schema& fluid_schema() {
            {"outflow", Type::String, "\"zero-gradient\"", "", "Outflow velocity condition (p = 0 on the face).",
             {}, {}, {"zero-gradient", "convective"}},
        }},
+      {"fluid.channel",
+       "Channel results of a porous-channel scene (fluid/channel_diagnostics.hpp), reported per "
+       "coupling window (fluid/window_metrics.csv) and at the end (metrics): flow rate, "
+       "plane-averaged pressure at two x-planes, Δp and the Darcy permeability k = Q L μ/(S Δp). "
+       "Off while x_downstream <= x_upstream.",
+       {
+           {"x_upstream", Type::Real, "0.0", "m",
+            "x of the pressure plane just upstream of the medium (snaps to the cell-centre plane "
+            "containing it; Q is measured on the nearest u-face plane).", 0.0},
+           {"x_downstream", Type::Real, "0.0", "m", "x of the pressure plane just downstream of the medium.", 0.0},
+           {"medium_length", Type::Real, "0.0", "m", "Medium length L along x (the porous box's extent).", 0.0},
+           {"cross_section", Type::Real, "0.0", "m^2", "Cross-section S of the medium; 0 = Ly × Lz.", 0.0},
+           {"grain_diameter", Type::Real, "0.0", "m", "Grain (sphere) diameter D for k/D²; 0 = not reported.",
+            0.0},
+       }},
   };
   return schema;
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -20,14 +21,17 @@
 #include "fsi/output.hpp"
 #include "fsi/serve.hpp"
 #include "fsi/program_args.hpp"
+#include "fsi/solid/calibration.hpp"
 #include "fsi/solid/checkpoint.hpp"
 #include "fsi/solid/integrator.hpp"
 #include "fsi/solid/markers.hpp"
+#include "fsi/solid/medium_diagnostics.hpp"
 #include "fsi/solid/model.hpp"
 #include "fsi/solid/particle_output.hpp"
 #include "fsi/solid/schema.hpp"
 #include "fsi/solid/solver.hpp"
 #include "fsi/timer.hpp"
+#include "fsi/window_metrics_log.hpp"
 
 namespace fsi::solid {
 
@@ -36,15 +40,17 @@ namespace fs = std::filesystem;
 
 class CoupledSolid final : public fsi::CoupledSolver {
  public:
-  CoupledSolid(std::unique_ptr<SolidSolver> solver, MPI_Comm comm, std::string name, fs::path out)
+  CoupledSolid(std::unique_ptr<SolidSolver> solver, MPI_Comm comm, std::string name, fs::path out, MediumBox box)
       : owned_solver_(std::move(solver)),
         solver_(*owned_solver_),
         m_(solver_.model()),
         comm_(comm),
         name_(std::move(name)),
         out_(std::move(out)),
-        dt_own_(m_.dt) {
+        dt_own_(m_.dt),
+        box_(box) {
     MPI_Comm_rank(comm_, &rank_);
+    log_.emplace(out_ / "window_metrics.csv", rank_ == 0);
     MPI_Comm_size(comm_, &size_);
     solver_.markers();
   }
@@ -67,10 +73,13 @@ class CoupledSolid final : public fsi::CoupledSolver {
     impulse_ = impulse_saved_;
   }
 
-  // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false.
+  // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false;
+  // calibrate_exceedance = p (calibration.hpp: s0 from the current stretches, once per run).
   void apply_setting(const std::string& key, const std::string& value) override {
+    if (key == "calibrate_exceedance") return calibrate(key, value);
     if (key != "breaking")
-      throw fsi::UserError("fsi-solid knows the phase setting \"breaking\" (true|false), not \"" + key + "\"");
+      throw fsi::UserError("fsi-solid knows the phase settings \"breaking\" (true|false) and "
+                           "\"calibrate_exceedance\" (a probability), not \"" + key + "\"");
     if (value != "true" && value != "false")
       throw fsi::UserError("phase setting solid.breaking must be true or false, got \"" + value + "\"");
     solver_.set_breaking(value == "true");
@@ -95,14 +104,25 @@ class CoupledSolid final : public fsi::CoupledSolver {
     fill_markers(a);
   }
   const fsi::InterfaceData& outgoing(const fsi::AdvanceCommand&) override { return out_part_; }
+  void window_metrics(fsi::MetricMap& metrics) override {
+    medium_window_metrics(metrics);
+    log_->row(m_.time, metrics);
+  }
 
   void write_checkpoint(const fs::path& dir) override {
     fsi::solid::write_checkpoint(m_, dir / (name_ + ".bin"));
     write_impulse(dir / (name_ + "_impulse.txt"));
+    if (calibration_ && rank_ == 0) {
+      char text[160];
+      std::snprintf(text, sizeof text, "%a %a %a %lld\n", calibration_->exceedance, calibration_->s0,
+                    calibration_->fracture_energy, static_cast<long long>(calibration_->bonds));
+      fsi::write_file_atomic(dir / (name_ + "_calibration.txt"), text);
+    }
   }
   void read_checkpoint(const fs::path& dir) override {
     fsi::solid::read_checkpoint(m_, dir / (name_ + ".bin"));
     read_impulse(dir / (name_ + "_impulse.txt"));
+    read_calibration(dir / (name_ + "_calibration.txt"));
     solver_.integrator().compute_forces();
     solver_.markers();
   }
@@ -215,11 +235,80 @@ class CoupledSolid final : public fsi::CoupledSolver {
     metrics["broken_bonds"] = double(m_.global_broken_bonds());
     metrics["substeps_total"] = double(substeps_total_);
     metrics["t_final"] = m_.time;
+    medium_window_metrics(metrics);
+    if (calibration_) {
+      metrics["calibration_exceedance"] = calibration_->exceedance;
+      metrics["calibrated_s0"] = calibration_->s0;
+      metrics["calibrated_fracture_energy"] = calibration_->fracture_energy;
+    }
     if (rank_ == 0) fs::create_directories(out_);
     MPI_Barrier(m_.comm);
-    ParticleOutput output(m_, out_);
-    output.write();
+    particle_output().write();
     write_interface();
+  }
+
+  // Porosity of the medium box, mean damage, broken bonds, force on the medium (Σ t A of the
+  // window's tractions), the critical stretch in use; collective.
+  void medium_window_metrics(fsi::MetricMap& metrics) const {
+    std::array<double, 3> f{};
+    MPI_Allreduce(force_.data(), f.data(), 3, MPI_DOUBLE, MPI_SUM, m_.comm);
+    metrics["medium_force_x"] = f[0];
+    metrics["medium_force_y"] = f[1];
+    metrics["medium_force_z"] = f[2];
+    metrics["critical_stretch"] = m_.material.s0;
+    if (!box_.valid()) {
+      metrics["broken_bonds"] = double(m_.global_broken_bonds());
+      return;
+    }
+    const MediumMetrics mm = medium_metrics(m_, box_);  // no removal yet: every particle alive
+    metrics["porosity"] = mm.porosity;
+    metrics["particles_in_box"] = double(mm.particles_in_box);
+    metrics["mean_damage"] = mm.mean_damage;
+    metrics["broken_bonds"] = double(mm.broken_bonds);
+  }
+
+  // calibrate_exceedance: s0 at that exceedance of the current intact stretches, G0 from it;
+  // written to OUT/<name>/calibration.json and the metrics. A run restarted after the
+  // calibration keeps the checkpoint's s0 (the setting is sent again with a restart's window).
+  void calibrate(const std::string& key, const std::string& value) {
+    char* end = nullptr;
+    const double p = std::strtod(value.c_str(), &end);
+    if (end == value.c_str() || *end != '\0' || !(p > 0.0 && p < 1.0))
+      throw fsi::UserError("phase setting solid." + key + " must be a probability in (0, 1), got \"" + value + "\"");
+    if (calibration_) return;
+    calibration_ = calibrate_critical_stretch(m_, p);
+    if (rank_ == 0) fs::create_directories(out_);
+    MPI_Barrier(m_.comm);
+    particle_output().write();  // the deformed, unbroken state: the "before fracture" stresses
+    if (rank_ != 0) return;
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "{\n  \"time\": %.17g,\n  \"exceedance\": %.17g,\n  \"critical_stretch\": %.17g,\n"
+                  "  \"fracture_energy\": %.17g,\n  \"intact_bonds\": %lld\n}\n",
+                  m_.time, p, calibration_->s0, calibration_->fracture_energy,
+                  static_cast<long long>(calibration_->bonds));
+    fsi::write_file_atomic(out_ / "calibration.json", text);
+    std::printf("fsi-solid: calibrated s0 = %.6g (%.3g%% of %lld intact bonds exceed it), G0 = %.6g J/m^2\n",
+                calibration_->s0, 100.0 * p, static_cast<long long>(calibration_->bonds),
+                calibration_->fracture_energy);
+  }
+  ParticleOutput& particle_output() {
+    if (!particles_) particles_.emplace(m_, out_);
+    return *particles_;
+  }
+  void read_calibration(const fs::path& file) {
+    calibration_.reset();
+    std::ifstream in(file);
+    if (!in) return;  // not calibrated before the checkpoint
+    std::string v[4];
+    if (!(in >> v[0] >> v[1] >> v[2] >> v[3])) throw fsi::UserError("cannot read " + file.string());
+    Calibration c;
+    c.exceedance = std::strtod(v[0].c_str(), nullptr);
+    c.s0 = std::strtod(v[1].c_str(), nullptr);
+    c.fracture_energy = std::strtod(v[2].c_str(), nullptr);
+    c.bonds = std::strtoll(v[3].c_str(), nullptr, 10);
+    calibration_ = c;
+    m_.material.s0 = c.s0;
   }
 
   // The accumulated coupling impulse of this rank (hex floats: exact) next to the checkpoint.
@@ -277,6 +366,10 @@ class CoupledSolid final : public fsi::CoupledSolver {
   std::array<double, 3> impulse_{}, impulse_saved_{};  // N s, Σ over windows of force_ (t1 − t0)
   std::size_t loaded_ = 0;
   long substeps_total_ = 0;
+  MediumBox box_;                            // the medium's original box (invalid: none)
+  std::optional<Calibration> calibration_;   // once calibrate_exceedance ran (or restored)
+  std::optional<fsi::WindowMetricsLog> log_;  // OUT/<name>/window_metrics.csv (rank 0)
+  std::optional<ParticleOutput> particles_;   // snapshots: at the calibration and at Stop
 };
 
 int serve(const fsi::ProgramArgs& args) {
@@ -284,6 +377,7 @@ int serve(const fsi::ProgramArgs& args) {
   scene.validate(fsi::config::common_schema(), {"*"});
   scene.validate(solid_schema(), {"*"});
   const SolidParams params = params_from_scene(scene);
+  const MediumBox box = medium_box(scene, params.geometry);
   if (args.check) {
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
@@ -296,7 +390,7 @@ int serve(const fsi::ProgramArgs& args) {
                                   std::cout << "fsi-solid: coupled, " << solver->model().lattice.size()
                                             << " particles, dt = " << solver->dt() << " s" << std::endl;
                                 return std::make_unique<CoupledSolid>(std::move(solver), link.comm(), name,
-                                                                      fs::path(args.out_dir) / name);
+                                                                      fs::path(args.out_dir) / name, box);
                               });
 }
 

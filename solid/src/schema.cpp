@@ -60,6 +60,9 @@ const config::Schema& solid_schema() {
         {"restart", Type::String, "\"\"", "", "checkpoint file to restart from (\"\" = fresh start)"},
         {"blowup_velocity", Type::Real, "0.5", "", "blow-up guard: stop when |v| dt > factor · Δ_s", 0.0,
          {}, {}, true},
+        {"medium_min", Type::RealList, "[]", "m", "lower corner of the box the medium's porosity is measured "
+         "in (solid/medium_diagnostics.hpp; [] = the first porous shape's box)"},
+        {"medium_max", Type::RealList, "[]", "m", "upper corner of that box ([] = the porous shape's)"},
     };
     Section shape{"solid.shape", "Geometry: shapes combined in file order (op add = union, subtract = "
                                  "difference).",

@@ -11,6 +11,9 @@
 // Outputs go to OUT/<name>/: history.csv (a row per fluid step; implicit windows repeat theirs),
 // fields every output.fields_every steps, else once at Stop. Stop metrics: force_x/y/z (Σ t A of
 // the last window), markers, steps_total, t_final, max_divergence, kinetic_energy, flow_rate.
+// With [fluid.channel] on, every window's Done metrics and the Stop metrics also carry the
+// channel results (channel_diagnostics.hpp; docs/porous-results.md), and every window's metrics
+// go to OUT/<name>/window_metrics.csv.
 #include "fsi/program_args.hpp"
 
 namespace fsi::fluid {

@@ -91,6 +91,18 @@ TEST(Config, OverridesReplaceAndCreateValues) {
   EXPECT_THROW(Scene::parse("", "s", {"novalue"}), fsi::UserError);
 }
 
+TEST(Config, OverridesAddressAnElementOfAnArrayOfTablesWithBrackets) {
+  const std::string text = "[coupling]\nwindow = 0.5\n[[shape]]\nkind='box'\n[[shape]]\nkind='box'\n";
+  Scene s = Scene::parse(text, "scene.toml", {"shape[1].kind=sphere", "shape[0].size=[2.5, 1, 1]"});
+  s.validate(demo_schema());
+  EXPECT_EQ(s.tables("shape")[0].string("kind"), "box");
+  EXPECT_EQ(s.tables("shape")[1].string("kind"), "sphere");
+  EXPECT_EQ(s.tables("shape")[0].reals("size"), (std::vector<double>{2.5, 1, 1}));
+  for (const char* bad : {"shape[2].kind=sphere", "shape[x].kind=sphere", "shape[].kind=sphere", "shape[0.kind=a",
+                          "shape]0[.kind=a", "shape[0]kind=a", "[0].kind=a", "shape[0]=1"})
+    EXPECT_THROW(Scene::parse(text, "scene.toml", {bad}), fsi::UserError) << bad;
+}
+
 TEST(Config, MarkdownReferenceListsEveryKey) {
   const std::string md = markdown_reference(demo_schema(), "Demo");
   for (const char* k : {"scheme", "window", "max_iterations", "tolerance", "kind", "size"})

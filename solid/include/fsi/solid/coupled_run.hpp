@@ -12,7 +12,10 @@
 // metrics: max_displacement, broken_bonds, force_x/y/z (Σ t A of the last window), impulse_x/y/z
 // (Σ over windows of that force times the window), momentum_x/y/z (Σ ρ V v: equal to the impulse
 // for a free solid at rest initially), markers, markers_loaded, substeps_total, t_final.
-// Schedule phases may set "breaking" = true|false (Advance.settings); other keys are an error.
+// Schedule phases may set "breaking" = true|false and "calibrate_exceedance" = p (s0 and G0
+// from the current bond stretches, calibration.hpp; docs/porous-results.md) (Advance.settings);
+// other keys are an error. Every window's metrics (porosity of the medium box, mean damage,
+// broken bonds, force on the medium, critical stretch) also go to OUT/<name>/window_metrics.csv.
 namespace fsi::solid {
 
 // True when argv names a readable scene with a [coupling] section (fsi-solid then joins a

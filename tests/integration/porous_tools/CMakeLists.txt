@@ -1,0 +1,11 @@
+# The porous-channel post-processing tools (tools/porous_*.py) on synthetic inputs with known
+# answers (plots/summary, the finished-run G0 calibration, the ensemble runner with a stand-in).
+add_test(NAME integration_porous_tools
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_porous_tools.py --root ${CMAKE_SOURCE_DIR}
+          --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(integration_porous_tools PROPERTIES LABELS "integration" TIMEOUT 120)
+# The chain in a real coupled run: channel and medium metrics, the calibration phase, the plots.
+add_test(NAME integration_porous_coupled_chain
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupled_chain.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/coupled_chain)
+set_tests_properties(integration_porous_coupled_chain PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)

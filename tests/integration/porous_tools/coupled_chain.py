@@ -1,0 +1,74 @@
+#!/usr/bin/python3
+"""The porous results chain in a real coupled run (one-way coupling until the immersed boundary
+lands): the start-up channel of coupled_startup_free_block.toml with its cube replaced by a
+porous medium (--set solid.shape[0].kind=porous: the bracket override), [fluid.channel] planes,
+and a schedule whose second phase turns breaking on and calibrates s0 at exceedance 0.01.
+Checks against exact references:
+- fluid: Δp between the planes = G (x_down − x_up) of the cell-centre planes (periodic channel,
+  no obstacle felt yet: the periodic pressure part is ~0), permeability finite and positive;
+- solid: porosity of the first window = 1 − N Δ_s³ / V_box (N particles) and within 0.01 of the
+  target; critical_stretch switches to the calibrated s0 at the phase start; calibration.json
+  and the pre-fracture particle snapshot written; G0 = 6Eδ s0²/5;
+- tools/porous_plots.py makes its plots from the run.
+usage: coupled_chain.py --root SRC --bin BIN --work DIR"""
+import json
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "tools"))
+from fsi_testlib import Report, Runner, args  # noqa: E402
+import porous_common as pc  # noqa: E402
+
+a = args()
+r = Runner(a.root, a.bin, a.work)
+rep = Report("porous_coupled_chain", os.path.join(a.work, "metrics.json"))
+with open(r.scene("configs/verification/coupled_startup_free_block.toml")) as f:
+    base = f.read()
+base = base.replace('metric = "solid.markers_loaded"\nreference = 152', 'metric = "solid.t_final"\nreference = 0.4')
+base += ('\n[fluid.channel]\nx_upstream = 0.2\nx_downstream = 0.8\nmedium_length = 0.3\ngrain_diameter = 0.1\n'
+         '\n[[schedule]]\nstart = 0.0\nname = "elastic"\nsettings = ["solid.breaking=false"]\n'
+         '\n[[schedule]]\nstart = 0.25\nname = "fracture"\n'
+         'settings = ["solid.breaking=true", "solid.calibrate_exceedance=0.01"]\n')
+scene = os.path.join(a.work, "chain.toml")
+with open(scene, "w") as f:
+    f.write(base)
+sets = ["run.end_time=0.4", "solid.spacing=0.025", "solid.shape[0].kind=porous", "solid.shape[0].diameter=0.1",
+        "solid.shape[0].porosity=0.5", "solid.shape[0].seed=4"]
+rc, text, m, out, secs = r.run(scene, "chain", sets)
+if rc != 0:
+    print(text[-3000:])
+rep.check("exit_code", rc, 0, 0, "equal")
+rep.value("run_seconds", secs)
+fl = pc.read_window_metrics(os.path.join(out, "fluid", "window_metrics.csv"))
+so = pc.read_window_metrics(os.path.join(out, "solid", "window_metrics.csv"))
+h, G = 1.0 / 16, 1.2
+dx = (int(0.8 / h) + 0.5) * h - (int(0.2 / h) + 0.5) * h
+rep.check("pressure_drop_last", float(fl["channel_pressure_drop"][-1]), G * dx, 1e-6, "rel")
+# The rows: t = 0 (the coupler's initial exchange; no flow yet, so k is NaN) and the 8 windows.
+rep.check("windows", int((fl["t"] > 0).sum()), 8, 0, "equal")
+rep.check("permeability_positive", int(all(v > 0 for v in fl["permeability"][fl["t"] > 0])), 1, 0, "equal")
+n = int(re.search(r"fsi-solid: coupled, (\d+) particles", text).group(1))
+v_box = 0.3 * 0.3 * 0.3
+rep.check("porosity_first", float(so["porosity"][0]), 1 - n * 0.025**3 / v_box, 1e-12, "abs")
+rep.check("porosity_on_target", float(so["porosity"][0]), 0.5, 0.01, "abs")
+cal = json.load(open(os.path.join(out, "solid", "calibration.json")))
+s0 = cal["critical_stretch"]
+rep.check("calibrated_s0_positive", int(s0 > 0), 1, 0, "equal")
+rep.check("fracture_energy", cal["fracture_energy"], 6 * 1e6 * 0.075 * s0**2 / 5, 1e-12, "rel")
+before = so["critical_stretch"][so["t"] <= 0.25 + 1e-12]
+after = so["critical_stretch"][so["t"] > 0.25 + 1e-12]
+rep.check("s0_before_is_the_scene_s0", int(all(before != s0)), 1, 0, "equal")
+rep.check("s0_after_is_calibrated", int(all(after == s0)), 1, 0, "equal")
+rep.check("metrics_calibrated_s0", (m or {}).get("values", {}).get("solid.calibrated_s0", -1), s0, 0, "equal")
+rep.check("snapshots", len(pc.particle_snapshots(os.path.join(out, "solid"))), 2, 0, "equal")
+rep.value("broken_bonds_last", float(so["broken_bonds"][-1]))
+rep.value("permeability_last", float(fl["permeability"][-1]))
+p = subprocess.run(["/usr/bin/python3", os.path.join(a.root, "tools", "porous_plots.py"), out], capture_output=True,
+                   text=True)
+if p.returncode != 0:
+    print(p.stdout, p.stderr)
+rep.check("plots", int(p.returncode == 0 and os.path.exists(os.path.join(out, "stress_pdf.png"))), 1, 0, "equal")
+rep.finish()
