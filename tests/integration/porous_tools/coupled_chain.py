@@ -9,6 +9,9 @@ Checks against exact references:
 - solid: porosity of the first window = 1 − N Δ_s³ / V_box (N particles) and within 0.01 of the
   target; critical_stretch switches to the calibrated s0 at the phase start; calibration.json
   and the pre-fracture particle snapshot written; G0 = 6Eδ s0²/5;
+- tools/porous_calibrate.py on the run's pre-fracture snapshot gives the in-run s0;
+- a run stopped in the fracture phase (t = 0.35 s) and restarted ends bit for bit like the
+  uninterrupted one (the restart keeps the calibrated s0 instead of recalibrating);
 - tools/porous_plots.py makes its plots from the run.
 usage: coupled_chain.py --root SRC --bin BIN --work DIR"""
 import json
@@ -71,4 +74,28 @@ p = subprocess.run(["/usr/bin/python3", os.path.join(a.root, "tools", "porous_pl
 if p.returncode != 0:
     print(p.stdout, p.stderr)
 rep.check("plots", int(p.returncode == 0 and os.path.exists(os.path.join(out, "stress_pdf.png"))), 1, 0, "equal")
+tool = subprocess.run(["/usr/bin/python3", os.path.join(a.root, "tools", "porous_calibrate.py"), out, "--exceedance",
+                       "0.01"], capture_output=True, text=True)
+if tool.returncode != 0:
+    print(tool.stdout, tool.stderr)
+tres = json.load(open(os.path.join(out, "calibration_tool.json")))
+rep.check("tool_bonds", tres["bonds"], cal["intact_bonds"], 0, "equal")
+rep.check("tool_s0", tres["cases"][0]["critical_stretch"], s0, 1e-9, "rel")
+rc, text, _, half_dir, _ = r.run(scene, "half", sets + ["run.end_time=0.35", "checkpoint.on_stop=true",
+                                                       "verification[0].reference=0.35"])
+rep.check("half_exit_code", rc, 0, 0, "equal")
+rc, text, rest, rest_dir, _ = r.run(scene, "restarted", sets, restart=half_dir)
+if rc != 0:
+    print(text[-3000:])
+rep.check("restart_exit_code", rc, 0, 0, "equal")
+rs = pc.read_window_metrics(os.path.join(rest_dir, "solid", "window_metrics.csv"))
+rf = pc.read_window_metrics(os.path.join(rest_dir, "fluid", "window_metrics.csv"))
+rep.check("restart_last_t", float(rs["t"][-1]), float(so["t"][-1]), 0, "equal")
+for key in ("porosity", "broken_bonds", "mean_damage", "critical_stretch"):
+    rep.check(f"restart_bitwise_{key}", float(rs[key][-1]), float(so[key][-1]), 0, "equal")
+# The force on the medium differs in the last bits after a restart with broken bonds (measured
+# 2e-15 relative: the rebuilt marker set sums the same tractions in another order).
+rep.check("restart_medium_force_x", float(rs["medium_force_x"][-1]), float(so["medium_force_x"][-1]), 1e-12, "rel")
+rep.check("restart_bitwise_permeability", float(rf["permeability"][-1]), float(fl["permeability"][-1]), 0, "equal")
+rep.check("restart_calibrated_s0", (rest or {}).get("values", {}).get("solid.calibrated_s0", -1), s0, 0, "equal")
 rep.finish()
