@@ -53,9 +53,11 @@ def participant_dir(run_dir, scene, program):
 
 
 def scales(scene):
-    """(U_b m/s, h m, ρ_f kg/m³, D m, t0 = h/U_b s) from the resolved scene."""
+    """(U_b m/s, h m, ρ_f kg/m³, D m, t0 = h/U_b s) from the resolved scene. U_b = fluid.bulk_velocity,
+    else fluid.velocity_scale, else 1 m/s (a pressure-driven scene without either; the summary
+    records the value used)."""
     fl = scene.get("fluid", {})
-    u_b = float(fl.get("bulk_velocity", 0.0)) or 1.0
+    u_b = float(fl.get("bulk_velocity", 0.0)) or float(fl.get("velocity_scale", 0.0)) or 1.0
     h = float(fl.get("length", [1.0, 1.0, 1.0])[1])
     rho = float(fl.get("rho", 1000.0))
     d = float(fl.get("channel", {}).get("grain_diameter", 0.0))

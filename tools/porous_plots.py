@@ -56,6 +56,7 @@ def history_plot(out, fluid, solid, t0, diameter, summary):
         summary["broken_bonds_last"] = float(solid.get("broken_bonds", [np.nan])[-1])
     ax1.set_ylabel("porosity φ")
     ax1.grid(alpha=0.3)
+    kd2 = np.zeros(0)
     if fluid is not None and "permeability" in fluid:
         ok = np.isfinite(fluid["permeability"])  # t = 0 (no flow yet, Δp = 0) gives NaN
         k, tk = fluid["permeability"][ok], fluid["t"][ok]
@@ -71,6 +72,17 @@ def history_plot(out, fluid, solid, t0, diameter, summary):
             if k.size:
                 summary["permeability_over_kozeny_carman_first"] = float(k[0] / (kc[0] * diameter**2))
         ax2.legend()
+    if kd2.size and np.all(kd2 > 0):
+        ax2.set_yscale("log")  # Darcy k and k_KC may differ by decades
+    hist = os.path.join(out, "history.csv")
+    if os.path.exists(hist):  # phase starts (the coupler's phase column)
+        h = pc.read_csv_columns(hist)
+        if "phase" in h and h["phase"].size:
+            starts = h["t0"][1:][np.diff(h["phase"]) != 0]
+            summary["phase_starts"] = [float(x) for x in starts]
+            for x in starts:
+                for ax in (ax1, ax2):
+                    ax.axvline(x / t0, color="0.5", ls=":", lw=1)
     ax2.set_ylabel("k / D²" if diameter > 0 else "k (m²)")
     ax2.set_xlabel("t / t0  (t0 = h/U_b)")
     ax2.grid(alpha=0.3)
@@ -81,6 +93,7 @@ def stress_plot(out, snaps, sigma_scale, levels, summary):
     sets = [("before fracture", snaps[0])] if len(snaps) == 1 else [("before fracture", snaps[0]), ("after", snaps[-1])]
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
     summary["stress"] = {}
+    x_lo = np.inf
     for i, (label, path) in enumerate(sets):
         p = pc.read_particles(path, ("max_principal_stress",))
         s = p["max_principal_stress"] / sigma_scale
@@ -88,6 +101,7 @@ def stress_plot(out, snaps, sigma_scale, levels, summary):
         hist, edges = np.histogram(s, bins=max(10, min(80, s.size // 20)), density=True)
         ax1.plot(0.5 * (edges[1:] + edges[:-1]), hist, color=f"C{i}", label=f"{label} (t = {p['time']:.3g} s)")
         v = np.sort(s)
+        x_lo = min(x_lo, pc.cdf_level(s, max(0.0, min(levels) - 0.02)))
         ax2.plot(v, np.arange(1, v.size + 1) / v.size, color=f"C{i}", label=label)
         for lev in levels:
             sf = pc.cdf_level(s, lev)
@@ -101,6 +115,7 @@ def stress_plot(out, snaps, sigma_scale, levels, summary):
     ax2.set_xlabel("σ / (ρ_f U_b²)")
     ax2.set_ylabel("CDF")
     ax2.set_ylim(min(levels) - 0.02, 1.0005)
+    ax2.set_xlim(left=x_lo)
     ax2.legend(fontsize=8)
     for a in (ax1, ax2):
         a.grid(alpha=0.3)
@@ -109,7 +124,7 @@ def stress_plot(out, snaps, sigma_scale, levels, summary):
 
 def midplane_plot(out, fluid_file, particle_file, scene):
     panels = [x for x in (fluid_file, particle_file) if x]
-    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 3.2 * len(panels)), squeeze=False)
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 3.4 * len(panels)), squeeze=False)
     row = 0
     length = scene.get("fluid", {}).get("length", [1.0, 1.0, 1.0])
     if fluid_file:
@@ -132,6 +147,9 @@ def midplane_plot(out, fluid_file, particle_file, scene):
         sc = axes[row, 0].scatter(x[sel, 0], x[sel, 1], c=p["damage"][sel], s=6, vmin=0, vmax=1, cmap="inferno")
         fig.colorbar(sc, ax=axes[row, 0], label="damage")
         axes[row, 0].set_aspect("equal")
+        if "fluid" in scene:  # the channel's frame, as the fluid panel
+            axes[row, 0].set_xlim(0.0, length[0])
+            axes[row, 0].set_ylim(0.0, length[1])
         axes[row, 0].set_title(f"particle damage, mid z-slab, t = {p['time']:.3g} s")
     fig.tight_layout()
     save(fig, os.path.join(out, "midplane.png"))
