@@ -1,5 +1,9 @@
 #include "fsi/window_metrics_log.hpp"
 
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
 #include "fsi/error.hpp"
 
 namespace fsi {
@@ -26,6 +30,26 @@ void WindowMetricsLog::row(double t, const MetricMap& metrics) {
     values_[c++] = v;
   }
   csv_->row(values_);
+}
+
+void WindowMetricsLog::continue_from(const std::filesystem::path& earlier, double t_restart) {
+  if (!active_) return;
+  std::ifstream in(earlier);
+  if (!in) return;
+  std::string header, line, text;
+  if (!std::getline(in, header)) return;
+  text = header + "\n";
+  while (std::getline(in, line))
+    if (!line.empty() && std::strtod(line.c_str(), nullptr) <= t_restart) text += line + "\n";
+  in.close();
+  std::filesystem::create_directories(path_.parent_path());
+  write_file_atomic(path_, text);
+  std::stringstream cols(header);
+  keys_.clear();
+  for (std::string c; std::getline(cols, c, ',');)
+    if (c != "t") keys_.push_back(c);
+  values_.resize(keys_.size() + 1);
+  csv_.emplace(path_, std::vector<std::string>(keys_.size() + 1), true);
 }
 
 }  // namespace fsi

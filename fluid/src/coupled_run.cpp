@@ -68,7 +68,11 @@ class CoupledFluid final : public fsi::CoupledSolver {
   void write_checkpoint(const fs::path& dir) override {
     fsi::fluid::write_checkpoint(dir / (name_ + ".h5"), driver_.state(), driver_.grid(), driver_.comm());
   }
-  void read_checkpoint(const fs::path& dir) override { driver_.prepare(dir / (name_ + ".h5")); }
+  void read_checkpoint(const fs::path& dir) override {
+    driver_.prepare(dir / (name_ + ".h5"));
+    // RUN/checkpoints/<window>/ -> RUN/<name>/window_metrics.csv of the run restarted from
+    log_.continue_from(dir.parent_path().parent_path() / name_ / "window_metrics.csv", driver_.state().time);
+  }
   void finish(fsi::MetricMap& m) override {
     stop_metrics(m);
     final_fields();

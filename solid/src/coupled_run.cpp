@@ -123,6 +123,8 @@ class CoupledSolid final : public fsi::CoupledSolver {
     fsi::solid::read_checkpoint(m_, dir / (name_ + ".bin"));
     read_impulse(dir / (name_ + "_impulse.txt"));
     read_calibration(dir / (name_ + "_calibration.txt"));
+    // RUN/checkpoints/<window>/ -> RUN/<name>/window_metrics.csv of the run restarted from
+    log_->continue_from(dir.parent_path().parent_path() / name_ / "window_metrics.csv", m_.time);
     solver_.integrator().compute_forces();
     solver_.markers();
   }

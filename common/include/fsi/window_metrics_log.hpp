@@ -20,6 +20,9 @@ class WindowMetricsLog {
   WindowMetricsLog(std::filesystem::path path, bool active) : path_(std::move(path)), active_(active) {}
   // Throws UserError when a later row's keys differ from the first row's.
   void row(double t, const MetricMap& metrics);
+  // A restart: the file starts with the rows of `earlier` (the run restarted from) up to t_restart,
+  // copied as text (bitwise), and later rows follow. No-op when `earlier` does not exist.
+  void continue_from(const std::filesystem::path& earlier, double t_restart);
 
  private:
   std::filesystem::path path_;

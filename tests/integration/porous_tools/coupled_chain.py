@@ -10,8 +10,9 @@ Checks against exact references:
   target; critical_stretch switches to the calibrated s0 at the phase start; calibration.json
   and the pre-fracture particle snapshot written; G0 = 6Eδ s0²/5;
 - tools/porous_calibrate.py on the run's pre-fracture snapshot gives the in-run s0;
-- a run stopped in the fracture phase (t = 0.35 s) and restarted ends bit for bit like the
-  uninterrupted one (the restart keeps the calibrated s0 instead of recalibrating);
+- a restart from the checkpoint after window 7 (in the fracture phase) ends bit for bit like the
+  uninterrupted run (the restart keeps the calibrated s0 instead of recalibrating), and its
+  window_metrics.csv files (earlier rows copied, then its own) equal the uninterrupted run's;
 - tools/porous_plots.py makes its plots from the run.
 usage: coupled_chain.py --root SRC --bin BIN --work DIR"""
 import json
@@ -40,7 +41,8 @@ with open(scene, "w") as f:
     f.write(base)
 sets = ["run.end_time=0.4", "solid.spacing=0.025", "solid.shape[0].kind=porous", "solid.shape[0].diameter=0.1",
         "solid.shape[0].porosity=0.5", "solid.shape[0].seed=4"]
-rc, text, m, out, secs = r.run(scene, "chain", sets)
+# A checkpoint after window 7 (t = 7 × 0.05 s, in the fracture phase) to restart from below.
+rc, text, m, out, secs = r.run(scene, "chain", sets + ["checkpoint.every=7"])
 if rc != 0:
     print(text[-3000:])
 rep.check("exit_code", rc, 0, 0, "equal")
@@ -81,21 +83,22 @@ if tool.returncode != 0:
 tres = json.load(open(os.path.join(out, "calibration_tool.json")))
 rep.check("tool_bonds", tres["bonds"], cal["intact_bonds"], 0, "equal")
 rep.check("tool_s0", tres["cases"][0]["critical_stretch"], s0, 1e-9, "rel")
-rc, text, _, half_dir, _ = r.run(scene, "half", sets + ["run.end_time=0.35", "checkpoint.on_stop=true",
-                                                       "verification[0].reference=0.35"])
-rep.check("half_exit_code", rc, 0, 0, "equal")
-rc, text, rest, rest_dir, _ = r.run(scene, "restarted", sets, restart=half_dir)
+rc, text, rest, rest_dir, _ = r.run(scene, "restarted", sets, restart=out)
 if rc != 0:
     print(text[-3000:])
 rep.check("restart_exit_code", rc, 0, 0, "equal")
 rs = pc.read_window_metrics(os.path.join(rest_dir, "solid", "window_metrics.csv"))
 rf = pc.read_window_metrics(os.path.join(rest_dir, "fluid", "window_metrics.csv"))
 rep.check("restart_last_t", float(rs["t"][-1]), float(so["t"][-1]), 0, "equal")
-for key in ("porosity", "broken_bonds", "mean_damage", "critical_stretch"):
+rep.check("restart_reports_window_7", 1.0 if "(window 7)" in text else 0.0, 1.0, 0, "equal")
+for key in ("porosity", "broken_bonds", "mean_damage", "critical_stretch", "medium_force_x"):
     rep.check(f"restart_bitwise_{key}", float(rs[key][-1]), float(so[key][-1]), 0, "equal")
-# The force on the medium differs in the last bits after a restart with broken bonds (measured
-# 2e-15 relative: the rebuilt marker set sums the same tractions in another order).
-rep.check("restart_medium_force_x", float(rs["medium_force_x"][-1]), float(so["medium_force_x"][-1]), 1e-12, "rel")
 rep.check("restart_bitwise_permeability", float(rf["permeability"][-1]), float(fl["permeability"][-1]), 0, "equal")
+# The restarted run's window_metrics.csv holds the earlier run's rows up to the restart, then its
+# own: the whole file equals the uninterrupted run's, byte for byte.
+for part in ("fluid", "solid"):
+    with open(os.path.join(out, part, "window_metrics.csv")) as f1, \
+            open(os.path.join(rest_dir, part, "window_metrics.csv")) as f2:
+        rep.check(f"restart_{part}_window_metrics_identical", int(f1.read() == f2.read()), 1, 0, "equal")
 rep.check("restart_calibrated_s0", (rest or {}).get("values", {}).get("solid.calibrated_s0", -1), s0, 0, "equal")
 rep.finish()
