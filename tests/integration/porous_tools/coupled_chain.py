@@ -101,4 +101,21 @@ for part in ("fluid", "solid"):
             open(os.path.join(rest_dir, part, "window_metrics.csv")) as f2:
         rep.check(f"restart_{part}_window_metrics_identical", int(f1.read() == f2.read()), 1, 0, "equal")
 rep.check("restart_calibrated_s0", (rest or {}).get("values", {}).get("solid.calibrated_s0", -1), s0, 0, "equal")
+# The ensemble runner on the real programs: two seeds, one after another; mean and std of the
+# porosity against the two runs' own files.
+ens = os.path.join(a.work, "ensemble")
+cmd = ["/usr/bin/python3", os.path.join(a.root, "tools", "porous_ensemble.py"), scene, "--out", ens, "--bin", a.bin,
+       "--seeds", "1", "2", "--porosity", "0.5", "--g0", "10", "--jobs", "1"]
+for s_ in sets[:-2]:  # seed and porosity come from the ensemble
+    cmd += ["--set", s_]
+e = subprocess.run(cmd, capture_output=True, text=True)
+if e.returncode != 0:
+    print(e.stdout[-2000:], e.stderr[-2000:])
+rep.check("ensemble_exit_code", e.returncode, 0, 0, "equal")
+runs = [pc.read_window_metrics(os.path.join(ens, f"p0.5_g10_s{k}", "solid", "window_metrics.csv"))["porosity"]
+        for k in (1, 2)]
+agg = pc.read_csv_columns(os.path.join(ens, "ensemble_p0.5_g10.csv"))
+rep.check("ensemble_mean_porosity", float(agg["porosity_mean"][0]), 0.5 * (runs[0][0] + runs[1][0]), 1e-15, "abs")
+rep.check("ensemble_std_porosity", float(agg["porosity_std"][0]), abs(runs[0][0] - runs[1][0]) / 2**0.5, 1e-15, "abs")
+rep.check("ensemble_seeds_differ", int(runs[0][0] != runs[1][0]), 1, 0, "equal")
 rep.finish()
