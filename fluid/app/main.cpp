@@ -34,6 +34,7 @@ int fluid_main(const fsi::ProgramArgs& args) {
   try {
     if (rank == 0) std::filesystem::create_directories(args.out_dir);
     fsi::fluid::FluidDriver driver(config, MPI_COMM_WORLD, args.out_dir);
+    driver.set_progress(true);
     const double t0 = MPI_Wtime();
     const auto steps = driver.run(args.restart_dir);
     const double wall = MPI_Wtime() - t0;
@@ -43,6 +44,11 @@ int fluid_main(const fsi::ProgramArgs& args) {
                 << wall << " s wall, " << 1e9 * driver.step_seconds() / (cells * double(std::max<std::int64_t>(steps, 1)))
                 << " ns per cell-step; max|div u| = " << driver.diagnostics().max_divergence
                 << " 1/s" << std::endl;
+      if (driver.steady())
+        std::cout << "fsi-fluid: steady at step " << driver.state().step << ": max|du/dt| = "
+                  << driver.diagnostics().max_du_dt << " m/s^2 < fluid.steady_tolerance = "
+                  << config.steady_tolerance << std::endl;
+      std::cout << "fsi-fluid: " << driver.time_breakdown() << std::endl;
       fsi::write_file_atomic(std::filesystem::path(args.out_dir) / "resolved.toml", scene.to_toml());
     }
   } catch (...) {

@@ -9,6 +9,24 @@
 
 namespace fsi::fluid {
 
+double max_velocity_rate(const Velocity& now, const Velocity& before, double dt, MPI_Comm comm) {
+  double m = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    const Field& a = now[c];
+    const Field& b = before[c];
+    for (int k = 1; k <= a.nz(); ++k)
+      for (int j = 1; j <= a.ny(); ++j) {
+        const std::size_t row = a.index(0, j, k);
+        for (int i = 1; i <= a.nx(); ++i) {
+          const double d = std::abs(a.data()[row + i] - b.data()[row + i]);
+          if (!(d <= m)) m = d;  // keeps NaN
+        }
+      }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return m / dt;
+}
+
 StepDiagnostics diagnose(const FluidState& s, const Grid& grid, const BoundaryConditions& bc,
                          const FluidSettings& settings, MPI_Comm comm) {
   StepDiagnostics d;

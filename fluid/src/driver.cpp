@@ -1,5 +1,6 @@
 #include "fluid/driver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 #include "fluid/init.hpp"
 #include "fluid/timestep.hpp"
 #include "fsi/error.hpp"
+#include "fsi/progress.hpp"
 #include "fsi/timer.hpp"
 
 namespace fsi::fluid {
@@ -44,6 +46,8 @@ FluidDriver::FluidDriver(const RunConfig& config, MPI_Comm comm, std::filesystem
   stepper_ = std::make_unique<Stepper>(*decomp_, grid_, config_.bc, config_.settings,
                                        config_.fftw_flags);
   state_ = FluidState(grid_.n_local[0], grid_.n_local[1], grid_.n_local[2]);
+  previous_ = Velocity(grid_.n_local[0], grid_.n_local[1], grid_.n_local[2]);
+  wall_speed_ = wall_velocity_sum(config_.bc);
 }
 
 FluidDriver::~FluidDriver() = default;
@@ -67,7 +71,7 @@ void FluidDriver::prepare(const std::filesystem::path& restart) {
       history_ = std::make_unique<CsvWriter>(
           out_dir_ / "history.csv",
           std::vector<std::string>{"step", "time", "dt", "kinetic_energy", "max_divergence",
-                                   "flow_rate", "pressure_drop"},
+                                   "flow_rate", "pressure_drop", "max_du_dt"},
           !restart.empty() && std::filesystem::exists(out_dir_ / "history.csv"));
     fields_ = std::make_unique<FieldOutput>(grid_, comm(), out_dir_);
     if (restart.empty()) history_row(0.0);
@@ -77,9 +81,10 @@ void FluidDriver::prepare(const std::filesystem::path& restart) {
 
 void FluidDriver::check_fixed_dt() const {
   if (config_.dt <= 0.0 || config_.allow_unstable_dt) return;
-  // The convective limit at the larger of the current velocity and 1.5 × the bulk velocity
-  // (a developing or started-up flow reaches its parabola's peak).
-  const double speed = std::max(diag_.max_velocity_sum, 1.5 * std::abs(config_.settings.bulk_velocity));
+  // The convective limit at the largest of the current velocity, 1.5 × the bulk velocity (a
+  // developing or started-up flow reaches its parabola's peak) and a moving wall's speed.
+  const double speed = std::max({diag_.max_velocity_sum, 1.5 * std::abs(config_.settings.bulk_velocity),
+                                 wall_speed_});
   const DtLimits l = dt_limits_for_speed(speed, grid_, config_.settings.nu,
                                          config_.settings.diffusion == Diffusion::Explicit);
   if (config_.dt > l.min()) {
@@ -97,7 +102,8 @@ void FluidDriver::check_fixed_dt() const {
 double FluidDriver::next_dt() const {
   const double remaining = config_.steps > 0 ? 1e300 : config_.end_time - state_.time;
   if (config_.dt > 0.0) return std::min(config_.dt, remaining);
-  const DtLimits l = dt_limits_for_speed(diag_.max_velocity_sum, grid_, config_.settings.nu,
+  // A moving wall counts from the first step: the cells next to a lid reach its speed at once.
+  const DtLimits l = dt_limits_for_speed(std::max(diag_.max_velocity_sum, wall_speed_), grid_, config_.settings.nu,
                                          config_.settings.diffusion == Diffusion::Explicit);
   double dt = config_.cfl * l.min();
   if (config_.max_dt > 0.0) dt = std::min(dt, config_.max_dt);
@@ -111,7 +117,13 @@ double FluidDriver::next_dt() const {
   return std::min(dt, remaining);
 }
 
+bool FluidDriver::steady() const {
+  return config_.steady_tolerance > 0.0 && state_.step > 0 && diag_.max_du_dt > 0.0 &&
+         diag_.max_du_dt < config_.steady_tolerance;
+}
+
 bool FluidDriver::finished() const {
+  if (steady()) return true;
   if (config_.steps > 0) return state_.step >= config_.steps;
   return config_.end_time - state_.time <= 1e-9 * std::max(config_.end_time, 1e-300);
 }
@@ -144,20 +156,31 @@ void FluidDriver::history_row(double dt) {
   row_[4] = diag_.max_divergence;
   row_[5] = diag_.flow_rate;
   row_[6] = diag_.pressure_drop;
+  row_[7] = diag_.max_du_dt;
   history_->row(row_);
 }
 
 void FluidDriver::advance(double dt) {
+  diagnostics_time_.start();
+  for (int c = 0; c < 3; ++c) std::copy(state_.vel[c].span().begin(), state_.vel[c].span().end(),
+                                        previous_[c].span().begin());
+  diagnostics_time_.stop();
   const double t0 = wall_seconds();
   stepper_->step(state_, dt);
   step_seconds_ += wall_seconds() - t0;
+  diagnostics_time_.start();
   diag_ = diagnose(state_, grid_, config_.bc, config_.settings, comm());
+  diag_.max_du_dt = max_velocity_rate(state_.vel, previous_, dt, comm());
+  diagnostics_time_.stop();
   guard();
-  if (state_.step % config_.history_every == 0) history_row(dt);
-  if (out_dir_.empty()) return;
-  if (config_.fields_every > 0 && state_.step % config_.fields_every == 0) fields_->write(state_);
-  if (config_.checkpoint_every > 0 && state_.step % config_.checkpoint_every == 0)
-    write_checkpoint_now();
+  output_time_.start();
+  if (state_.step % config_.history_every == 0 || steady()) history_row(dt);
+  if (!out_dir_.empty()) {
+    if (config_.fields_every > 0 && state_.step % config_.fields_every == 0) fields_->write(state_);
+    if (config_.checkpoint_every > 0 && state_.step % config_.checkpoint_every == 0)
+      write_checkpoint_now();
+  }
+  output_time_.stop();
 }
 
 void FluidDriver::write_checkpoint_now() {
@@ -169,16 +192,41 @@ void FluidDriver::write_checkpoint_now() {
 }
 
 std::int64_t FluidDriver::run(const std::filesystem::path& restart) {
+  const double wall0 = wall_seconds();
   prepare(restart);
   const std::int64_t first = state_.step;
-  while (!finished()) advance(next_dt());
+  const bool by_steps = config_.steps > 0;
+  ProgressLine progress("fluid", by_steps ? double(state_.step) : state_.time, state_.step,
+                        by_steps ? double(config_.steps) : config_.end_time, config_.progress_interval);
+  while (!finished()) {
+    advance(next_dt());
+    if (progress_ && rank_ == 0) progress.update(by_steps ? double(state_.step) : state_.time, state_.step);
+  }
+  if (progress_ && rank_ == 0) progress.update(by_steps ? double(state_.step) : state_.time, state_.step, true);
+  output_time_.start();
   if (!out_dir_.empty()) {
     if (config_.fields_every == 0 || state_.step % config_.fields_every != 0) fields_->write(state_);
     if (config_.checkpoint_on_stop &&
         (config_.checkpoint_every == 0 || state_.step % config_.checkpoint_every != 0))
       write_checkpoint_now();
   }
+  output_time_.stop();
+  run_seconds_ = wall_seconds() - wall0;
   return state_.step - first;
+}
+
+std::string FluidDriver::time_breakdown() const {
+  const StepTimers& t = stepper_->timers();
+  const double parts[] = {t.momentum.seconds(), t.helmholtz.seconds(), t.poisson.seconds(),
+                          t.boundary.seconds(), diagnostics_time_.seconds(), output_time_.seconds()};
+  double sum = 0.0;
+  for (double x : parts) sum += x;
+  std::ostringstream m;
+  m.precision(3);
+  m << "time breakdown (s wall of " << run_seconds_ << "): momentum " << parts[0] << ", helmholtz "
+    << parts[1] << ", poisson " << parts[2] << ", halos+bc " << parts[3] << ", diagnostics " << parts[4]
+    << ", output " << parts[5] << ", other " << std::max(0.0, run_seconds_ - sum);
+  return m.str();
 }
 
 }  // namespace fsi::fluid

@@ -11,9 +11,10 @@ const fsi::config::Schema& fluid_schema() {
       {"fluid",
        "Incompressible Navier–Stokes on a uniform staggered grid (shared/DESIGN.md §4).",
        {
-           {"grid", Type::IntList, "", "", "Cells [nx, ny, nz].", 1.0},
-           {"length", Type::RealList, "", "m", "Domain size [Lx, Ly, Lz]; Lx/nx = Ly/ny = Lz/nz.", 0.0,
-            {}, {}, true},
+           {"grid", Type::IntList, "", "", "Cells [nx, ny, nz]; nz = 1 is a 2D case in x–y.", 1.0},
+           {"length", Type::RealList, "", "m",
+            "Domain size [Lx, Ly, Lz] with Lx/nx = Ly/ny = Lz/nz; with nz = 1 also [Lx, Ly] "
+            "(then Lz = Δ, one cell deep).", 0.0, {}, {}, true},
            {"nu", Type::Real, "", "m^2/s", "Kinematic viscosity.", 0.0, {}, {}, true},
            {"rho", Type::Real, "1000.0", "kg/m^3", "Density.", 0.0, {}, {}, true},
            {"dt", Type::Real, "0.0", "s", "Fixed time step; 0 = adaptive (cfl × stability limit).", 0.0},
@@ -24,6 +25,9 @@ const fsi::config::Schema& fluid_schema() {
             "Accept a fixed dt above the stability limit (for stability sweeps)."},
            {"end_time", Type::Real, "0.0", "s", "Simulated end time; 0 = run.end_time.", 0.0},
            {"steps", Type::Int, "0", "", "Number of steps; > 0 overrides end_time.", 0.0},
+           {"steady_tolerance", Type::Real, "0.0", "m/s^2",
+            "Steady-state stop: end the run once max|u^{n+1} − u^n|/Δt over all faces (history.csv "
+            "column max_du_dt) falls below this; end_time/steps stay the upper bound (0 = off).", 0.0},
            {"diffusion", Type::String, "\"explicit\"", "",
             "Viscous term: explicit, or implicit (Crank–Nicolson per RK3 substep).", {}, {},
             {"explicit", "implicit"}},
@@ -41,7 +45,8 @@ const fsi::config::Schema& fluid_schema() {
            {"divergence_limit", Type::Real, "1e-8", "",
             "Blow-up guard: stop when max|∇·u|Δ/U exceeds this (U = velocity scale).", 0.0, {}, {}, true},
            {"velocity_scale", Type::Real, "0.0", "m/s",
-            "U of the divergence guard and diagnostics; 0 = bulk_velocity, else init_velocity.", 0.0},
+            "U of the divergence guard; 0 = |bulk_velocity|, else the larger of the fastest "
+            "moving wall's speed and (init ≠ rest) |init_velocity|, else 1 m/s.", 0.0},
            {"history_every", Type::Int, "1", "", "Write a history.csv row every N steps.", 1.0},
            {"fftw", Type::String, "\"measure\"", "", "FFTW planning effort.", {}, {},
             {"estimate", "measure", "patient"}},

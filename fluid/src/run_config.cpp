@@ -2,9 +2,11 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fluid/fluid_schema.hpp"
+#include "fluid/timestep.hpp"
 #include "fsi/error.hpp"
 
 namespace fsi::fluid {
@@ -22,16 +24,23 @@ RunConfig read_run_config(const fsi::config::Scene& scene) {
   const auto grid = f.integers("grid");
   const auto length = f.reals("length");
   if (grid.size() != 3) f.fail("grid", "needs three cell counts [nx, ny, nz]");
-  if (length.size() != 3) f.fail("length", "needs three lengths [Lx, Ly, Lz] in m");
+  const bool two_d = grid[2] == 1;
+  if (length.size() != 3 && !(two_d && length.size() == 2))
+    f.fail("length", two_d ? "needs [Lx, Ly] (2D, nz = 1: Lz = Lx/nx is set) or [Lx, Ly, Lz] in m"
+                           : "needs three lengths [Lx, Ly, Lz] in m");
   for (int d = 0; d < 3; ++d) {
+    if (grid[d] > 1 << 24) f.fail("grid", "more than 2^24 cells along one direction");
     c.cells[d] = int(grid[d]);
-    c.length[d] = length[d];
   }
-  const double dx = c.length[0] / c.cells[0];
+  const double dx = length[0] / c.cells[0];
+  for (int d = 0; d < 3; ++d) c.length[d] = d < int(length.size()) ? length[d] : dx;
   for (int d = 1; d < 3; ++d)
-    if (std::abs(c.length[d] / c.cells[d] - dx) > 1e-12 * dx)
-      f.fail("length", "the grid must be uniform (Lx/nx = Ly/ny = Lz/nz); got spacings " +
-                           std::to_string(dx) + " and " + std::to_string(c.length[d] / c.cells[d]));
+    if (std::abs(c.length[d] / c.cells[d] - dx) > 1e-12 * dx) {
+      std::string m = "the grid must be uniform (Lx/nx = Ly/ny = Lz/nz); got spacings " + std::to_string(dx) +
+                      " and " + std::to_string(c.length[d] / c.cells[d]);
+      if (d == 2 && two_d) m += ". For a 2D case (nz = 1) give length = [Lx, Ly]: Lz = Lx/nx is then set";
+      f.fail("length", m);
+    }
   c.settings.nu = f.real("nu");
   c.settings.rho = f.real("rho");
   c.settings.diffusion = f.string("diffusion") == "implicit" ? Diffusion::Implicit : Diffusion::Explicit;
@@ -51,15 +60,11 @@ RunConfig read_run_config(const fsi::config::Scene& scene) {
   c.end_time = f.real("end_time");
   if (c.end_time == 0.0) c.end_time = scene.table("run").real("end_time");
   c.steps = f.integer("steps");
+  c.steady_tolerance = f.real("steady_tolerance");
   const auto dec = f.integers("decomposition");
   if (dec.size() != 2) f.fail("decomposition", "needs two rank counts [P1, P2] (0 = automatic)");
   c.decomposition = {int(dec[0]), int(dec[1])};
   c.divergence_limit = f.real("divergence_limit");
-  c.velocity_scale = f.real("velocity_scale");
-  if (c.velocity_scale == 0.0)
-    c.velocity_scale = c.settings.bulk_velocity != 0.0 ? std::abs(c.settings.bulk_velocity)
-                                                       : std::abs(c.init.velocity);
-  if (c.velocity_scale == 0.0) c.velocity_scale = 1.0;
   c.history_every = int(f.integer("history_every"));
   const std::string fftw = f.string("fftw");
   c.fftw_flags = fftw == "estimate" ? FFTW_ESTIMATE : fftw == "patient" ? FFTW_PATIENT : FFTW_MEASURE;
@@ -83,6 +88,16 @@ RunConfig read_run_config(const fsi::config::Scene& scene) {
     fb.outflow = outflow;
   }
   c.bc.outflow_flux_correction = b.boolean("outflow_flux_correction");
+  // The divergence guard's U: the flow's own scale (bulk, else a moving wall, else the initial
+  // vortex), so that a lid-driven cavity at rest is judged by its lid speed.
+  c.velocity_scale = f.real("velocity_scale");
+  if (c.velocity_scale == 0.0) {
+    c.velocity_scale = std::abs(c.settings.bulk_velocity);
+    if (c.velocity_scale == 0.0)
+      c.velocity_scale = std::max(wall_velocity_sum(c.bc),
+                                  c.init.kind == InitKind::Rest ? 0.0 : std::abs(c.init.velocity));
+    if (c.velocity_scale == 0.0) c.velocity_scale = 1.0;
+  }
   c.bc.check();
   if (c.bc.has_inflow() && !c.bc.has_outflow())
     b.fail("x_hi", "an inflow needs an outflow face somewhere (mass must leave the box)");
@@ -98,6 +113,7 @@ RunConfig read_run_config(const fsi::config::Scene& scene) {
   c.name = run.string("name");
   const auto out = scene.table("output");
   c.history = out.boolean("history");
+  c.progress_interval = out.real("progress_interval");
   c.fields_every = out.integer("fields_every");
   const auto cp = scene.table("checkpoint");
   c.checkpoint_every = cp.integer("every");

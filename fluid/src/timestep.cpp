@@ -1,5 +1,6 @@
 #include "fluid/timestep.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,6 +21,14 @@ double max_velocity_sum(const Velocity& vel, MPI_Comm comm) {
       }
     }
   MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return m;
+}
+
+double wall_velocity_sum(const BoundaryConditions& bc) {
+  double m = 0.0;
+  for (const FaceBc& f : bc.face)
+    if (f.kind == BcKind::Wall)
+      m = std::max(m, std::abs(f.wall_velocity[0]) + std::abs(f.wall_velocity[1]) + std::abs(f.wall_velocity[2]));
   return m;
 }
 

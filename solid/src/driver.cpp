@@ -11,6 +11,7 @@
 
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
+#include "fsi/progress.hpp"
 #include "fsi/solid/checkpoint.hpp"
 #include "fsi/solid/diagnostics.hpp"
 #include "fsi/solid/integrator.hpp"
@@ -31,6 +32,7 @@ void run(const Args& args, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   config::Scene scene = config::Scene::load(args.scene, args.overrides);
+  scene.validate(config::common_schema(), {"*"});  // [output] progress_interval
   scene.validate(solid_schema(), {"*"});
   SolidParams params = params_from_scene(scene);
   const config::Table t = scene.table("solid");
@@ -88,10 +90,12 @@ void run(const Args& args, MPI_Comm comm) {
   double next_out = out_every > 0.0 ? model.time + out_every : t_end;
   double next_ckpt = ckpt_every > 0.0 ? model.time + ckpt_every : 2.0 * t_end + 1.0;
   if (restart.empty()) output.write();
+  ProgressLine progress("solid", model.time, model.step, t_end, scene.table("output").real("progress_interval"));
   while (model.time < t_end * (1.0 - 1e-14)) {
     const double t_next = std::min({t_end, next_out, next_ckpt, model.time + double(diag_every) * model.dt});
     verlet.advance(t_next);
     record();
+    if (rank == 0) progress.update(model.time, model.step);
     if (model.time >= next_out * (1.0 - 1e-14)) {
       output.write();
       next_out += out_every > 0.0 ? out_every : t_end;
@@ -102,6 +106,7 @@ void run(const Args& args, MPI_Comm comm) {
     }
   }
   wall.stop();
+  if (rank == 0) progress.update(model.time, model.step, true);
   if (rank == 0)
     std::cout << "fsi-solid: reached t = " << model.time << " s in " << model.step << " steps, "
               << wall.seconds() << " s wall\n";

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "fluid/decomposition.hpp"
 #include "fluid/diagnostics.hpp"
@@ -35,7 +36,10 @@ class FluidDriver {
   double next_dt() const;
   // One RK3 step, diagnostics, blow-up guard (throws BlowUpError), history row, outputs.
   void advance(double dt);
+  // True at the end time / step count, or once steady (fluid.steady_tolerance).
   bool finished() const;
+  // max|Δu|/Δt of the last step fell below fluid.steady_tolerance (> 0).
+  bool steady() const;
   // prepare(), then advance() until the end, final fields and checkpoint. Returns steps taken.
   std::int64_t run(const std::filesystem::path& restart = {});
 
@@ -48,6 +52,11 @@ class FluidDriver {
   const Decomposition& decomposition() const { return *decomp_; }
   MPI_Comm comm() const { return decomp_->cart(); }
   double step_seconds() const { return step_seconds_; }  // wall time inside Stepper::step
+  // One line: wall time of run() split into momentum, Helmholtz, Poisson, halos and boundary
+  // conditions, diagnostics, output and the rest (setup).
+  std::string time_breakdown() const;
+  // run() prints a progress line (rank 0, every output.progress_interval s); off for tests.
+  void set_progress(bool on) { progress_ = on; }
   void write_checkpoint_now();
 
  private:
@@ -66,8 +75,13 @@ class FluidDriver {
   std::unique_ptr<FieldOutput> fields_;
   int rank_ = 0;
   double step_seconds_ = 0.0;
+  double run_seconds_ = 0.0;
+  fsi::Stopwatch diagnostics_time_, output_time_;
+  bool progress_ = false;
+  double wall_speed_ = 0.0;  // m/s, |u|+|v|+|w| of the fastest moving wall
+  Velocity previous_;        // velocity before the step (steady-state measure)
   std::filesystem::path last_checkpoint_;
-  std::vector<double> row_ = std::vector<double>(7);  // history row, reused (no allocation per step)
+  std::vector<double> row_ = std::vector<double>(8);  // history row, reused (no allocation per step)
 };
 
 }  // namespace fsi::fluid

@@ -22,6 +22,7 @@ struct RunConfig {
   bool allow_unstable_dt = false;
   double end_time = 0.0;  // s
   std::int64_t steps = 0;
+  double steady_tolerance = 0.0;  // m/s², stop when max|Δu|/Δt falls below (0 = off)
   std::array<int, 2> decomposition{0, 0};
   double divergence_limit = 1e-8;
   double velocity_scale = 1.0;  // m/s
@@ -29,6 +30,7 @@ struct RunConfig {
   unsigned fftw_flags = 0;
   // [output], [checkpoint]
   bool history = true;
+  double progress_interval = 2.0;  // s of wall time between progress lines
   std::int64_t fields_every = 0;
   std::int64_t checkpoint_every = 0;
   bool checkpoint_on_stop = true;

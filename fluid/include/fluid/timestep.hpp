@@ -4,6 +4,7 @@
 // differences, DESIGN.md §4). Collective over the communicator.
 #include <mpi.h>
 
+#include "fluid/bc.hpp"
 #include "fluid/field.hpp"
 #include "fluid/grid.hpp"
 
@@ -18,6 +19,9 @@ struct DtLimits {
 
 // max over faces of |u| + |v| + |w| (collective).
 double max_velocity_sum(const Velocity& vel, MPI_Comm comm);
+// Largest |u| + |v| + |w| of a moving wall (0 without): a lid drives the flow next to it at its
+// own speed from the first step on, before the interior velocity shows it.
+double wall_velocity_sum(const BoundaryConditions& bc);
 DtLimits dt_limits(const Velocity& vel, const Grid& grid, double nu, bool explicit_diffusion,
                    MPI_Comm comm);
 DtLimits dt_limits_for_speed(double velocity_sum, const Grid& grid, double nu,

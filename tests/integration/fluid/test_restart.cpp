@@ -71,7 +71,7 @@ TEST(FluidRestart, BitwiseOnSameRanksRoundOffOnOther) {
     std::ifstream h(dir / "a" / "history.csv");
     std::string line, header;
     std::getline(h, header);
-    EXPECT_EQ(header, "step,time,dt,kinetic_energy,max_divergence,flow_rate,pressure_drop");
+    EXPECT_EQ(header, "step,time,dt,kinetic_energy,max_divergence,flow_rate,pressure_drop,max_du_dt");
     int rows = 0;
     while (std::getline(h, line)) ++rows;
     EXPECT_EQ(rows, 13);

@@ -26,5 +26,9 @@ fluid_verify_case(fluid_verify_channel_inout developing 1 60 "verification")
 fluid_verify_case(fluid_verify_divergence divergence 1 60 "verification")
 fluid_verify_case(fluid_verify_decomposition decomposition 4 120 "verification")
 fluid_verify_case(fluid_verify_implicit implicit 1 60 "verification")
+# Lid-driven cavity (configs/cavity.toml) to steady state vs Ghia et al. 1982 at Re = 100.
+fluid_verify_case(fluid_verify_cavity cavity 1 120 "verification")
+# 3D advection: Arnold–Beltrami–Childress flow, second order in all three components.
+fluid_verify_case(fluid_verify_abc abc 1 120 "verification")
 # Run time against error sweep (tools/plot_fluid_sweep.py plots its fluid_sweep.csv): ~45 s.
 fluid_verify_case(fluid_verify_sweep sweep 1 900 "verification;slow")

@@ -49,5 +49,7 @@ int divergence_free(const Context& ctx);
 int decomposition(const Context& ctx);
 int implicit_diffusion(const Context& ctx);
 int sweep(const Context& ctx);
+int cavity(const Context& ctx);
+int abc_flow(const Context& ctx);
 
 }  // namespace fsi::fluid::verify

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, Case> cases = {
       {"tgv", tgv},          {"poiseuille", poiseuille},           {"startup", startup},
       {"developing", developing}, {"divergence", divergence_free}, {"decomposition", decomposition},
-      {"implicit", implicit_diffusion}, {"sweep", sweep}};
+      {"implicit", implicit_diffusion}, {"sweep", sweep}, {"cavity", cavity}, {"abc", abc_flow}};
   if (argc < 4 || !cases.count(argv[1])) {
     std::cerr << "usage: fluid_verify CASE CONFIG_DIR OUT_DIR [--slow]; cases:";
     for (const auto& [k, v] : cases) std::cerr << " " << k;
