@@ -32,6 +32,11 @@ int main(int argc, char** argv) {
     const int rank = verify::rank_of(MPI_COMM_WORLD);
     const auto vt = c.scene.table("verify");
     const double wall0 = wall_seconds();
+    int nranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+    if (nranks < 2)  // on one rank the "parallel" run is the reference itself: nothing is checked
+      throw UserError("the decomposition case compares a run on P >= 2 ranks with one on a single rank; "
+                      "start it on 2 or more ranks (mpirun -np 2 ...)");
     Metrics metrics(c.scene_file);
     const SolidParams p = params_from_scene(c.scene);
     SolidModel par(p, MPI_COMM_WORLD), ser(p, MPI_COMM_SELF);
@@ -56,15 +61,13 @@ int main(int argc, char** argv) {
     double glob[2];
     MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     const double contacts = double(ser.contact.active);
-    int nranks = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &nranks);
     metrics.add({"position_difference_rel", glob[0], 1e-12, 0.0, Check::Kind::AtMost});
     metrics.add({"damage_difference", glob[1], 0.0, 0.0, Check::Kind::AtMost});
     metrics.add({"broken_bonds_equal", double(par.global_broken_bonds()), double(ser.broken_bonds), 0.0,
                  Check::Kind::AbsDiff});
     metrics.add({"fracture_active", double(ser.broken_bonds), 1.0, 0.0, Check::Kind::AtLeast});
     metrics.add({"contact_active_unbonded_pairs", contacts, 1.0, 0.0, Check::Kind::AtLeast});
-    metrics.value("ranks", double(nranks));
+    metrics.add({"ranks", double(nranks), 2.0, 0.0, Check::Kind::AtLeast});
     metrics.value("contact_builds", double(ser.contact.builds));
     metrics.value("contact_pair_pushes", contacts);
     verify::report(metrics, c.out, wall_seconds() - wall0, rank);

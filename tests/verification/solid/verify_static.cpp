@@ -5,9 +5,18 @@
 // interior particles (≥ δ from every surface and in the middle third of the length; particle
 // stress of DESIGN.md §4) over ε_xx, the slope of their mean u_x against X. Reference: E. The
 // lattice sum of the m = 3 family gives E_100 = 0.9974 E (computed in the test as well), so 3%
-// is the discretisation error of the PMB lattice, not of the relaxation. Also reported: the
-// same with partial-volume weights and with m = 4, and the surface effect (apparent bar
-// modulus σ0/ε_xx) with and without the surface correction.
+// is the discretisation error of the PMB lattice, not of the relaxation. The variants are
+// checked against their own infinite-lattice modulus E_100 (the lattice sum below, of the
+// stencil each variant builds) within tolerance_lattice = 0.5%: m = 3, partial-volume weights
+// (E_100 = 1.077 E) and m = 4 (E_100 = 0.926 E: the PMB micromodulus is calibrated on the
+// continuum, not on the lattice); what remains is the relaxation and the finite bar (measured
+// ≤ 0.06%). Surface correction: without it the δ-wide soft surface layer makes the apparent bar
+// modulus σ0/ε_xx 14% low (60% of this 10-particle section lies within δ of a surface). With it
+// the bar must come closer to E_100 than without and within tolerance_bar_corrected = 6% of it:
+// measured +5.5% — the energy-based correction factors are calibrated under extension along
+// each axis with free lateral contraction ignored, so it overstiffens a thin bar in uniaxial
+// stress; the bound keeps that known overshoot from growing. The corrected interior modulus
+// stays within tolerance of E (measured +1.4%).
 #include <cmath>
 
 #include "fsi/solid/diagnostics.hpp"
@@ -26,7 +35,11 @@ const config::Section kVerify{"verify",
                                {"section_particles", Type::Int, "10", "", "n"},
                                {"stress", Type::Real, "1e5", "Pa", "nominal stress σ0"},
                                {"steps", Type::Int, "1000", "", "damped steps"},
-                               {"tolerance", Type::Real, "0.03", "", "interior modulus vs E"}}};
+                               {"tolerance", Type::Real, "0.03", "", "interior modulus vs E (E_100)"},
+                               {"tolerance_lattice", Type::Real, "0.005", "",
+                                "interior modulus of each variant vs its lattice E_100"},
+                               {"tolerance_bar_corrected", Type::Real, "0.06", "",
+                                "bar modulus with surface correction vs E_100"}}};
 
 struct Result {
   double e_interior, e_bar, lateral, kinetic_ratio;
@@ -114,23 +127,39 @@ int main(int argc, char** argv) {
     metrics.add({"settled_kinetic_over_elastic", base.kinetic_ratio, 1e-3, 0.0, Check::Kind::AtMost});
     metrics.value("lateral_over_axial_stress_m3", base.lateral);
     metrics.value("bar_modulus_m3_rel", base.e_bar / E);
-    {
-      SolidModel probe(p, MPI_COMM_SELF);
-      metrics.value("lattice_sum_E100_m3_rel", lattice_e100(probe.stencil, probe.material.c, p.spacing) / E);
-    }
+    const double tol = vt.real("tolerance");
+    auto lattice = [&](const SolidParams& variant) {
+      SolidModel probe(variant, MPI_COMM_SELF);
+      return lattice_e100(probe.stencil, probe.material.c, variant.spacing);
+    };
+    const double tol_lattice = vt.real("tolerance_lattice");
+    const double e100_m3 = lattice(p);
+    metrics.value("lattice_sum_E100_m3_rel", e100_m3 / E);
+    metrics.add({"interior_modulus_m3_vs_E100", base.e_interior, e100_m3, tol_lattice, Check::Kind::RelDiff});
     SolidParams q = p;
     q.surface_correction = true;
     const Result corr = run_case(q, vt);
+    metrics.add({"interior_modulus_m3_corrected", corr.e_interior, E, tol, Check::Kind::RelDiff});
+    metrics.add({"bar_modulus_m3_corrected_vs_E100", corr.e_bar, e100_m3, vt.real("tolerance_bar_corrected"),
+                 Check::Kind::RelDiff});
+    metrics.add({"bar_modulus_error_corrected_vs_uncorrected", std::abs(corr.e_bar / e100_m3 - 1.0),
+                 std::abs(base.e_bar / e100_m3 - 1.0), 0.0, Check::Kind::AtMost});
     metrics.value("interior_modulus_m3_corrected_rel", corr.e_interior / E);
     metrics.value("bar_modulus_m3_corrected_rel", corr.e_bar / E);
     q = p;
     q.partial_volume = true;
     const Result pv = run_case(q, vt);
+    const double e100_pv = lattice(q);
+    metrics.add({"interior_modulus_m3_partial_volume_vs_E100", pv.e_interior, e100_pv, tol_lattice, Check::Kind::RelDiff});
     metrics.value("interior_modulus_m3_partial_volume_rel", pv.e_interior / E);
+    metrics.value("lattice_sum_E100_m3_partial_volume_rel", e100_pv / E);
     q = p;
     q.horizon_factor = 4.0;
     const Result m4 = run_case(q, vt);
+    const double e100_m4 = lattice(q);
+    metrics.add({"interior_modulus_m4_vs_E100", m4.e_interior, e100_m4, tol_lattice, Check::Kind::RelDiff});
     metrics.value("interior_modulus_m4_rel", m4.e_interior / E);
+    metrics.value("lattice_sum_E100_m4_rel", e100_m4 / E);
     metrics.value("bar_modulus_m4_rel", m4.e_bar / E);
     verify::report(metrics, c.out, wall_seconds() - wall0, rank);
     if (rank == 0)
