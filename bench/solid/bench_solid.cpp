@@ -1,10 +1,11 @@
 // Solid bond-kernel benchmark: a cube of n^3 particles (default 41^3, m = 3, ≈ 7e6 directed
 // bonds), fracture on, contact off or on, velocity Verlet steps under a small smooth vibration
 // (no bond breaks, the breaking check runs on every bond). Prints `name: value unit` lines:
-//   solid_bonds_per_s[_contact]  directed bond updates per second (force + stretch check +
-//                                damage bookkeeping) over all ranks, timed by the slowest
-//                                rank's CPU time (the machine is shared: wall time measures
-//                                the other jobs too; the _wall figure is printed as well)
+//   solid_bonds_per_s[_no_contact]  directed bond updates per second (force + stretch check +
+//                                damage bookkeeping) over all ranks, timed by wall clock (the
+//                                headline; with --contact 1, as scenes run); the _cpu figure
+//                                alongside is timed by the slowest rank's CPU time (on a shared
+//                                machine wall time also measures the other jobs)
 //   solid_bytes_per_bond         bond storage (index + offset id + weight + row pointers)
 // Usage: bench_solid [--n 41] [--m 3] [--steps 40] [--contact 0|1]
 #include <mpi.h>
@@ -78,14 +79,13 @@ int main(int argc, char** argv) {
     std::printf("solid_directed_bonds: %lld\n", static_cast<long long>(nbg));
     std::printf("solid_ranks: %d\n", model.nranks);
     std::printf("solid_broken_bonds: %lld\n", static_cast<long long>(broken));
-    std::printf("solid_step_time: %.6g s\n", cpu / steps);
     std::printf("solid_step_wall_time: %.6g s\n", wall / steps);
-    std::printf("%s: %.4g bonds/s\n", contact ? "solid_bonds_per_s_contact" : "solid_bonds_per_s",
-                double(nbg) * steps / cpu);
-    std::printf("%s_wall: %.4g bonds/s\n", contact ? "solid_bonds_per_s_contact" : "solid_bonds_per_s",
-                double(nbg) * steps / wall);
+    std::printf("solid_step_cpu_time: %.6g s\n", cpu / steps);
+    const char* name = contact ? "solid_bonds_per_s" : "solid_bonds_per_s_no_contact";
+    std::printf("%s: %.4g bonds/s\n", name, double(nbg) * steps / wall);
+    std::printf("%s_cpu: %.4g bonds/s\n", name, double(nbg) * steps / cpu);
     std::printf("solid_bytes_per_bond: %.3f B\n", model.bonds.bytes_per_bond());
-    std::printf("solid_kernel_bonds_per_s: %.4g bonds/s\n", kernel_rate);
+    std::printf("solid_kernel_bonds_per_s_cpu: %.4g bonds/s\n", kernel_rate);
     const auto& t = verlet.timers();  // rank 0, wall time, whole run incl. warm-up
     std::printf("solid_rank0_wall_breakdown: bonds %.3f exchange %.3f contact %.3f integrate %.3f guard %.3f s\n",
                 t.bonds.seconds(), t.exchange.seconds(), t.contact.seconds(), t.integrate.seconds(),
