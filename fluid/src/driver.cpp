@@ -195,14 +195,13 @@ std::int64_t FluidDriver::run(const std::filesystem::path& restart) {
   const double wall0 = wall_seconds();
   prepare(restart);
   const std::int64_t first = state_.step;
-  const bool by_steps = config_.steps > 0;
-  ProgressLine progress("fluid", by_steps ? double(state_.step) : state_.time, state_.step,
-                        by_steps ? double(config_.steps) : config_.end_time, config_.progress_interval);
+  ProgressLine progress("fluid", state_.time, state_.step, config_.end_time, config_.progress_interval,
+                        config_.steps);
   while (!finished()) {
     advance(next_dt());
-    if (progress_ && rank_ == 0) progress.update(by_steps ? double(state_.step) : state_.time, state_.step);
+    if (progress_ && rank_ == 0) progress.update(state_.time, state_.step);
   }
-  if (progress_ && rank_ == 0) progress.update(by_steps ? double(state_.step) : state_.time, state_.step, true);
+  if (progress_ && rank_ == 0) progress.update(state_.time, state_.step, true);
   output_time_.start();
   if (!out_dir_.empty()) {
     if (config_.fields_every == 0 || state_.step % config_.fields_every != 0) fields_->write(state_);
