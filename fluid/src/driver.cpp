@@ -118,8 +118,8 @@ double FluidDriver::next_dt() const {
 }
 
 bool FluidDriver::steady() const {
-  return config_.steady_tolerance > 0.0 && state_.step > 0 && diag_.max_du_dt > 0.0 &&
-         diag_.max_du_dt < config_.steady_tolerance;
+  // Only after a step of this run: a restart's first diagnostics have no previous velocity.
+  return config_.steady_tolerance > 0.0 && advanced_ && diag_.max_du_dt < config_.steady_tolerance;
 }
 
 bool FluidDriver::finished() const {
@@ -171,6 +171,7 @@ void FluidDriver::advance(double dt) {
   diagnostics_time_.start();
   diag_ = diagnose(state_, grid_, config_.bc, config_.settings, comm());
   diag_.max_du_dt = max_velocity_rate(state_.vel, previous_, dt, comm());
+  advanced_ = true;
   diagnostics_time_.stop();
   guard();
   output_time_.start();

@@ -78,6 +78,7 @@ class FluidDriver {
   double run_seconds_ = 0.0;
   fsi::Stopwatch diagnostics_time_, output_time_;
   bool progress_ = false;
+  bool advanced_ = false;    // a step was taken since prepare() (max_du_dt is measured)
   double wall_speed_ = 0.0;  // m/s, |u|+|v|+|w| of the fastest moving wall
   Velocity previous_;        // velocity before the step (steady-state measure)
   std::filesystem::path last_checkpoint_;
