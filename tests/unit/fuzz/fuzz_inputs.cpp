@@ -16,6 +16,7 @@
 #include <google/protobuf/stubs/logging.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -274,6 +275,7 @@ int main(int argc, char** argv) {
   Rng rng(std::stoull(argv[3]));
   Tally t;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   if (mode == "envelope") {
     fuzz_envelopes(count, rng, t);
   } else if (mode == "scene") {
@@ -294,8 +296,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("fsi_fuzz %s: %ld inputs in %.1f s: %ld accepted, %ld rejected with a message, %ld failures\n",
-              mode.c_str(), count, s, t.accepted, t.rejected, t.failures);
+  const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf("fsi_fuzz %s: %ld inputs in %.1f s wall, %.1f s CPU: %ld accepted, %ld rejected with a message, "
+              "%ld failures\n", mode.c_str(), count, s, cpu, t.accepted, t.rejected, t.failures);
+  // The budget is 60 s of this process's CPU time (the wall clock of a loaded machine also
+  // counts the other jobs; ctest's timeout is the wall-clock backstop).
+  if (cpu > 60.0) {
+    std::printf("over the 60 s budget\n");
+    return 1;
+  }
   if (t.failures) std::printf("first failure (input in fuzz_failure.bin): %s\n", t.first_failure.c_str());
   return t.failures ? 1 : 0;
 }
