@@ -11,3 +11,7 @@ if(TARGET fsi-config-doc)
     COMMAND sh -c "$<TARGET_FILE:fsi-config-doc> | diff -u ${CMAKE_SOURCE_DIR}/docs/config-reference.md -")
   set_tests_properties(config_reference_up_to_date PROPERTIES LABELS unit TIMEOUT 30)
 endif()
+# Preloaded by ./fsi run: wildcard binds of a single-host run go to loopback (docs/sockets.md).
+add_library(fsi_loopback_bind SHARED ${CMAKE_CURRENT_SOURCE_DIR}/loopback_bind/loopback_bind.cpp)
+target_link_libraries(fsi_loopback_bind PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(fsi_loopback_bind PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

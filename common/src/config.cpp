@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -76,6 +78,14 @@ std::string check_scalar(const Param& p, const toml::node& v, Type t) {
     case Type::Int:
       if (!v.is_integer()) return "expected an integer";
       x = double(*v.value<std::int64_t>());
+      // Callers narrow integers to int: a key without its own bound is limited to 32 bits so a
+      // larger value is refused here instead of wrapping silently.
+      if (!p.max && x > double(std::numeric_limits<std::int32_t>::max()))
+        return "value " + std::to_string(*v.value<std::int64_t>()) + " is out of range: must be <= " +
+               std::to_string(std::numeric_limits<std::int32_t>::max());
+      if (!p.min && x < double(std::numeric_limits<std::int32_t>::min()))
+        return "value " + std::to_string(*v.value<std::int64_t>()) + " is out of range: must be >= " +
+               std::to_string(std::numeric_limits<std::int32_t>::min());
       break;
     case Type::Real:
       if (!v.is_number()) return "expected a number";

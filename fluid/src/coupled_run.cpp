@@ -19,12 +19,19 @@
 #include "fsi/output.hpp"
 #include "fsi/join_run.hpp"
 #include "fsi/participant.hpp"
+#include "fsi/phase_settings.hpp"
 #include "fsi/timer.hpp"
 
 namespace fsi::fluid {
 
 namespace {
 namespace fs = std::filesystem;
+
+// Schedule-phase settings (docs/protocol.md, Advance.settings): none for the fluid yet. Used at
+// run time and by --check.
+[[noreturn]] void check_phase_setting(const std::string& key, const std::string& value) {
+  throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value + ")");
+}
 
 class CoupledFluid {
  public:
@@ -81,9 +88,7 @@ class CoupledFluid {
     if (a.must_save()) saved_ = s;  // same-size vectors: a copy, no allocation
     if (a.must_restore()) s = saved_;
     link_.receive(markers_);
-    for (const auto& [key, value] : a.settings)  // schedule phases: none for the fluid yet
-      throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value +
-                           ")");
+    for (const auto& [key, value] : a.settings) check_phase_setting(key, value);
     const double span = a.t1 - a.t0;
     if (std::abs(s.time - a.t0) > 1e-9 * std::max(1.0, std::abs(a.t0)) + 1e-12 * span)
       throw fsi::UserError("the fluid is at t = " + std::to_string(s.time) + " s but window " +
@@ -208,6 +213,7 @@ int coupled_main(const fsi::ProgramArgs& args) {
   scene.validate(fluid_program_schema(), {"*"});
   RunConfig config = read_run_config(scene);
   if (args.check) {
+    fsi::config::check_phase_settings(scene, args.name.empty() ? "fluid" : args.name, check_phase_setting);
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
   }
@@ -231,6 +237,9 @@ int coupled_main(const fsi::ProgramArgs& args) {
     return code;
   } catch (const fsi::PeerFailure& e) {
     fsi::exit_without_finalize("fsi-fluid " + name + ": peer failure: " + e.what(), 4);
+  } catch (const fsi::UserError& e) {
+    // MPI_Finalize (the session's destructor) waits for every program of an MPMD job: say why first
+    fsi::exit_without_finalize(std::string("fsi-fluid: error: ") + e.what(), 1);
   }
 }
 

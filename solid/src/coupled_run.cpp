@@ -18,6 +18,7 @@
 #include "fsi/output.hpp"
 #include "fsi/join_run.hpp"
 #include "fsi/participant.hpp"
+#include "fsi/phase_settings.hpp"
 #include "fsi/program_args.hpp"
 #include "fsi/solid/checkpoint.hpp"
 #include "fsi/solid/integrator.hpp"
@@ -32,6 +33,15 @@ namespace fsi::solid {
 
 namespace {
 namespace fs = std::filesystem;
+
+// The schedule-phase settings fsi-solid accepts (docs/protocol.md, Advance.settings): breaking =
+// true|false. Throws UserError otherwise; used at run time and by --check.
+void check_phase_setting(const std::string& key, const std::string& value) {
+  if (key != "breaking")
+    throw fsi::UserError("fsi-solid knows the phase setting \"breaking\" (true|false), not \"" + key + "\"");
+  if (value != "true" && value != "false")
+    throw fsi::UserError("phase setting solid.breaking must be true or false, got \"" + value + "\"");
+}
 
 class CoupledSolid {
  public:
@@ -121,12 +131,7 @@ class CoupledSolid {
   // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false.
   void apply_settings(const fsi::AdvanceCommand& a) {
     for (const auto& [key, value] : a.settings) {
-      if (key != "breaking")
-        throw fsi::UserError("fsi-solid knows the phase setting \"breaking\" (true|false), not \"" +
-                             key + "\"");
-      if (value != "true" && value != "false")
-        throw fsi::UserError("phase setting solid.breaking must be true or false, got \"" + value +
-                             "\"");
+      check_phase_setting(key, value);
       solver_.set_breaking(value == "true");
     }
   }
@@ -314,6 +319,11 @@ int serve(const fsi::ProgramArgs& args) {
   scene.validate(solid_schema(), {"*"});
   const SolidParams params = params_from_scene(scene);
   if (args.check) {
+    int check_argc = 0;
+    char** check_argv = nullptr;
+    fsi::MpiSession check_mpi(check_argc, check_argv);
+    SolidModel model(params, MPI_COMM_SELF);  // geometry and stable-limit checks, as standalone
+    fsi::config::check_phase_settings(scene, args.name.empty() ? "solid" : args.name, check_phase_setting);
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
   }
@@ -331,6 +341,9 @@ int serve(const fsi::ProgramArgs& args) {
     return solid.serve();
   } catch (const fsi::PeerFailure& e) {
     fsi::exit_without_finalize("fsi-solid " + name + ": peer failure: " + e.what(), 4);
+  } catch (const fsi::UserError& e) {
+    // MPI_Finalize (the session's destructor) waits for every program of an MPMD job: say why first
+    fsi::exit_without_finalize(std::string("fsi-solid: error: ") + e.what(), 1);
   }
 }
 

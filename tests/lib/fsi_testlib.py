@@ -3,6 +3,7 @@ launcher (tools/fsi_run.py), as a user would with ./fsi run."""
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -95,6 +96,55 @@ def args():
     ap.add_argument("--bin", required=True)
     ap.add_argument("--work", required=True)
     return ap.parse_args()
+
+
+def pids_of(program, out_dir):
+    """Processes running a program of ours (by executable, not mpirun's command line) for out_dir."""
+    ps = subprocess.run(["pgrep", "-f", f"{program}.*{out_dir}"], capture_output=True, text=True).stdout.split()
+    found = []
+    for p in map(int, ps):
+        try:
+            exe = os.path.basename(os.readlink(f"/proc/{p}/exe"))
+        except OSError:
+            continue
+        if exe.startswith(program):
+            found.append(p)
+    return found
+
+
+def run_pids(out_dir):
+    """Every process whose command line names out_dir (mpirun, ompi-server, the programs)."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                if out_dir.encode() in f.read():
+                    found.append(int(pid))
+        except OSError:
+            continue
+    return found
+
+
+def finish(proc, timeout):
+    """Waits for a launch started with start_new_session; kills its session's group after timeout.
+    Returns its output text."""
+    try:
+        text, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        text, _ = proc.communicate()
+    return text
+
+
+def wait_for(pred, timeout, step=0.1):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if pred():
+            return True
+        time.sleep(step)
+    return pred()
 
 
 def value(metrics, key):

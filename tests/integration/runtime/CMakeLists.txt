@@ -1,5 +1,5 @@
 # Whole-runtime integration tests through the launcher (bad scenes, faults).
-foreach(case bad_scenes faults standalone)
+foreach(case bad_scenes faults standalone validate signals sockets errors scenes supervisor)
   add_test(NAME integration_runtime_${case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${case}.py --root ${CMAKE_SOURCE_DIR}
             --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/${case})

@@ -8,7 +8,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
-from fsi_testlib import ENV, Report, Runner, args  # noqa: E402
+from fsi_testlib import ENV, Report, Runner, args, finish, pids_of  # noqa: E402
 
 a = args()
 r = Runner(a.root, a.bin, a.work)
@@ -16,20 +16,6 @@ rep = Report("runtime_faults", os.path.join(a.work, "metrics.json"))
 scene = r.scene("configs/verification/oscillator.toml")
 # a long run: ~1e6 windows, so it is surely mid-run when killed
 sets = ["run.end_time=1e5", "coupling.window=0.1", "run.peer_timeout=3", "output.progress_interval=1"]
-
-
-def pids_of(program, out_dir):
-    """Processes running a program of ours (by executable, not mpirun's command line) for out_dir."""
-    ps = subprocess.run(["pgrep", "-f", f"{program}.*{out_dir}"], capture_output=True, text=True).stdout.split()
-    found = []
-    for p in map(int, ps):
-        try:
-            exe = os.path.basename(os.readlink(f"/proc/{p}/exe"))
-        except OSError:
-            continue
-        if exe.startswith(program):
-            found.append(p)
-    return found
 
 
 for launch in ("mpmd", "separate"):
@@ -52,16 +38,15 @@ for launch in ("mpmd", "separate"):
         t_kill = time.time()
         for p in targets:
             os.kill(p, signal.SIGKILL)
-        try:
-            text, _ = proc.communicate(timeout=30)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            text, _ = proc.communicate()
+        text = finish(proc, 30)
         elapsed = time.time() - t_kill
         tail = "\n".join(text.splitlines()[-8:])
         print(f"--- {name}: exit {proc.returncode} after {elapsed:.1f} s\n{tail}")
         rep.check(f"{name}_exit_nonzero", proc.returncode, 1, 0, "at_least")
         rep.check(f"{name}_exit_within_10s", elapsed, 10.0, 0, "at_most")
+        blame = [ln for ln in text.splitlines() if ln.startswith("fsi run: ") and "(exit status" in ln]
+        named = victim if victim == "fsi-coupler" else f"participant '{victim}'"
+        rep.check(f"{name}_names_victim", 1.0 if blame and named in blame[-1].split(" failed")[0] else 0.0, 1.0, 0, "equal")
         leftovers = pids_of("fsi-", out)
         rep.check(f"{name}_no_leftover_processes", len(leftovers), 0, 0, "equal")
         for p in leftovers:

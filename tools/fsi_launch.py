@@ -1,0 +1,252 @@
+"""Runs the mpirun commands of ./fsi run and supervises them: output goes to the terminal and
+run.log, a failing program is named with its own message, SIGINT/SIGTERM stop the whole job, and
+a coupled run that never starts (a program hung before joining MPI) is stopped."""
+import os
+import re
+import selectors
+import signal
+import subprocess
+import sys
+import time
+
+STOP_GRACE_S = 5.0  # SIGTERM to SIGKILL when stopping the job
+FAIL_GRACE_S = 15.0  # after the first failure, how long the others get to end by themselves
+ERROR_RE = re.compile(rb"^(\S+): (error|blow-up|verification failed)\b")
+# mpirun's reports of the first failing rank: a non-zero exit, or a death by a signal
+COUPLER_GONE_RE = re.compile(rb"the coupler (died|is gone)")
+COUPLER_BLAMES_RE = re.compile(rb"^fsi-coupler: .*participant '([^']+)' (failed|died)")
+PROCESS_RE = re.compile(rb"Process name: \[\[\d+,\d+\],(\d+)\]|process rank (\d+) with PID \d+ on node \S+ exited "
+                        rb"on signal")
+
+
+class Supervisor:
+    def __init__(self, log_path, env, ranks=(), start_timeout=None, start_marker=None, participants=None):
+        """ranks: (display name, ranks) per MPMD app context in order, to name a failing rank's
+        program; start_timeout: seconds until start_marker must appear in the output;
+        participants: participant name -> program, to name the program the coupler blames."""
+        self.log_path, self.env, self.ranks = log_path, env, list(ranks)
+        self.participants = dict(participants or {})
+        self.start_timeout, self.start_marker = start_timeout, start_marker
+        self.procs, self.cmds, self.signum = [], [], None
+        self.errors_seen, self.first_error, self.failed_rank = set(), None, None
+        self.partial, self.hung, self.failed_launch, self.killed = {}, None, None, None
+        self.coupler_gone, self.blamed = False, None
+
+    def _on_signal(self, signum, _frame):
+        if self.signum is not None:  # a second Ctrl-C: no more grace
+            self._kill_all(signal.SIGKILL)
+        self.signum = signum
+
+    def say(self, text, logf):
+        sys.stderr.write(text + "\n")
+        sys.stderr.flush()
+        logf.write((text + "\n").encode())
+        logf.flush()
+
+    def _kill_all(self, sig):
+        for p in self.procs:
+            try:
+                os.killpg(p.pid, sig)
+            except (ProcessLookupError, PermissionError):
+                pass
+
+    def _lines(self, key, data):
+        """Splits a stream's output into lines; drops an error line already printed (every rank
+        reports the same user error) and remembers the first error and a failing rank."""
+        buf = self.partial.get(key, b"") + data
+        *lines, rest = buf.split(b"\n")
+        self.partial[key] = rest
+        out = []
+        for ln in lines:
+            if ERROR_RE.match(ln):
+                if ln in self.errors_seen:
+                    continue
+                self.errors_seen.add(ln)
+                if self.first_error is None:
+                    self.first_error = ln.decode(errors="replace")
+            if COUPLER_GONE_RE.search(ln):
+                self.coupler_gone = True
+            m = COUPLER_BLAMES_RE.match(ln)
+            if m and self.blamed is None:
+                self.blamed = m.group(1).decode(errors="replace")
+            m = PROCESS_RE.search(ln)
+            if m and m.group(2) and self.killed is None:
+                self.killed = (key, int(m.group(2)))  # (launch, rank) that died by a signal
+            if m and self.failed_rank is None:
+                self.failed_rank = int(m.group(1) or m.group(2))
+            out.append(ln + b"\n")
+        return b"".join(out)
+
+    def program_of_rank(self, rank):
+        first = 0
+        for name, n in self.ranks:
+            if first <= rank < first + n:
+                return name
+            first += n
+        return None
+
+    def run(self, cmds, names):
+        """Runs the commands (names: what each one is, for messages); returns the exit status."""
+        old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+        try:
+            with open(self.log_path, "ab") as logf:
+                return self._run(cmds, names, logf)
+        finally:
+            for s, h in old.items():
+                signal.signal(s, h)
+
+    def _run(self, cmds, names, logf):
+        for c in cmds:
+            line = "+ " + " ".join(c)
+            print(line, flush=True)
+            logf.write((line + "\n").encode())
+            logf.flush()
+            if self.signum is not None:
+                break
+            try:
+                self.procs.append(subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=self.env,
+                                                   start_new_session=True))
+            except OSError as e:
+                self.say(f"fsi run: cannot start {c[0]}: {e.strerror} (is Open MPI installed? ./fsi setup)", logf)
+                self._kill_all(signal.SIGTERM)
+                for p in self.procs:
+                    p.wait()
+                return 1
+        self.cmds = cmds
+        sel = selectors.DefaultSelector()
+        for i, p in enumerate(self.procs):
+            os.set_blocking(p.stdout.fileno(), False)
+            sel.register(p.stdout, selectors.EVENT_READ, i)
+        open_streams, t0 = len(self.procs), time.time()
+        first_fail, failed_at, stop_at, started = 0, None, None, self.start_marker is None
+        seen = b""
+        while open_streams:
+            for key, _ in sel.select(timeout=0.2):
+                try:
+                    data = key.fileobj.read()
+                except OSError:
+                    data = b""
+                if not data:
+                    sel.unregister(key.fileobj)
+                    open_streams -= 1
+                    continue
+                if not started:
+                    seen = (seen + data)[-4096:]
+                    started = self.start_marker in seen
+                text = self._lines(key.data, data)
+                sys.stdout.buffer.write(text)
+                sys.stdout.flush()
+                logf.write(text)
+                logf.flush()
+            now = time.time()
+            if self.signum is not None and stop_at is None:
+                name = signal.Signals(self.signum).name
+                self.say(f"fsi run: {name} received: stopping the run (completed checkpoints stay in "
+                         f"{os.path.dirname(self.log_path)}/checkpoints; continue with --restart)", logf)
+                self._kill_all(signal.SIGTERM)
+                stop_at = now
+            if not started and self.start_timeout and now - t0 > self.start_timeout and stop_at is None:
+                stuck = self._stuck()
+                self.hung = ", ".join(stuck) or None
+                self.say(f"fsi run: the run did not start within {self.start_timeout:.0f} s (run.register_timeout "
+                         f"plus start-up): a program hung before joining MPI"
+                         f"{': ' + self.hung if self.hung else ''}; stopping it", logf)
+                self._kill_all(signal.SIGTERM)
+                stop_at, first_fail = now, first_fail or 1
+            for i, p in enumerate(self.procs):
+                rc = p.poll()
+                if rc not in (None, 0) and not first_fail:
+                    first_fail, failed_at, self.failed_launch = rc, now, i
+            if failed_at and now - failed_at > FAIL_GRACE_S:
+                self._kill_all(signal.SIGKILL)
+            if stop_at and now - stop_at > STOP_GRACE_S:
+                self._kill_all(signal.SIGKILL)
+        for p in self.procs:
+            p.wait()
+            self._reap_group(p.pid)
+        if self.signum is not None:
+            self.say(f"fsi run: stopped by {signal.Signals(self.signum).name}", logf)
+            return 128 + self.signum
+        for name, p in zip(names, self.procs):
+            if p.returncode and not first_fail:
+                first_fail = p.returncode
+        if first_fail:
+            prog, reason = self._blame(names)
+            self.say(f"fsi run: {prog} failed{': ' + reason if reason else ''} (exit status {first_fail}; see "
+                     f"{self.log_path})", logf)
+        return first_fail
+
+    def _reap_group(self, sid):
+        """Kills whatever is left of a launch: every process in its session (mpirun puts each
+        program in its own process group, but all stay in the session it was started in)."""
+        for pid in session_pids({sid}):
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+
+    def _stuck(self):
+        """Programs of the job still single-threaded (they never reached MPI_Init, which starts
+        threads) or stopped."""
+        stuck = []
+        for pid in session_pids({p.pid for p in self.procs}):
+            try:
+                with open(f"/proc/{pid}/status") as f:
+                    status = dict(line.split(":", 1) for line in f if ":" in line)
+                if int(status["Threads"]) == 1 or status["State"].strip().startswith("T"):
+                    with open(f"/proc/{pid}/cmdline", "rb") as f:
+                        argv = f.read().split(b"\0")
+                    name = os.path.basename(argv[0].decode(errors="replace"))
+                    if name in ("mpirun", "orterun", "ompi-server"):
+                        continue
+                    if b"--name" in argv:
+                        name += f" (participant '{argv[argv.index(b'--name') + 1].decode(errors='replace')}')"
+                    stuck.append(name)
+            except (OSError, ValueError, KeyError, IndexError):
+                continue
+        return sorted(set(stuck))
+
+    def _blame(self, names):
+        """The failing program: one that never joined MPI, else one killed by a signal, else the
+        participant the coupler reports failed, else the coupler when the participants lost it,
+        else the program of the first 'program: error:' line, else the rank mpirun reported,
+        else the launch that failed first."""
+        if self.hung:
+            return self.hung, "it never joined MPI"
+        if self.killed is not None:  # a program killed by a signal is the cause
+            launch, rank = self.killed
+            prog = self.program_of_rank(rank) if self.ranks else names[launch]
+            if prog:
+                return prog, "killed by a signal"
+        if self.blamed in self.participants:
+            own = self.first_error if self.first_error and self.first_error.startswith(self.participants[self.blamed]) \
+                else None
+            reason = own.partition(": ")[2].strip()[:300] if own else ""
+            return f"{self.participants[self.blamed]} (participant '{self.blamed}')", reason
+        if self.coupler_gone:
+            return "fsi-coupler", "it ended unexpectedly (the participants lost it)"
+        if self.first_error:
+            prog, _, reason = self.first_error.partition(": ")
+            return prog, reason.strip()[:300]
+        if self.failed_rank is not None and self.program_of_rank(self.failed_rank):
+            return self.program_of_rank(self.failed_rank), ""
+        if self.failed_launch is not None and len(names) > 1:
+            return names[self.failed_launch], ""
+        for name, p in zip(names, self.procs):
+            if p.returncode:
+                return name, ""
+        return names[0], ""
+
+
+def session_pids(sids):
+    """Processes (other than this one) whose session is one of sids."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            if os.getsid(int(pid)) in sids:
+                found.append(int(pid))
+        except OSError:
+            continue
+    return found
