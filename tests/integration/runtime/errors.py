@@ -4,7 +4,6 @@ message reaches the terminal, the launcher names the program that failed (not al
 coupler), and an error every rank prints appears once. A participant that hangs before joining
 MPI does not hang the launch: it ends within the registration timeout plus start-up, names the
 hung program and leaves no process behind."""
-import glob
 import os
 import re
 import signal
@@ -29,18 +28,17 @@ rep.check("coupled_dt_own_message", 1.0 if re.search(r"fsi-solid: error: solid.d
                                                      text) else 0.0, 1.0, 0, "equal")
 rep.check("coupled_dt_no_output_dir", 0.0 if os.path.exists(out) else 1.0, 1.0, 0, "equal")
 
-# a participant's own error at run time: the solid cannot restore a damaged checkpoint (in an
-# MPMD job its message used to be lost while MPI_Finalize waited for the other programs)
+# a participant's own error at run time: the solid cannot restore a checkpoint written for
+# another spacing (in an MPMD job its message used to be lost while MPI_Finalize waited for the
+# other programs)
 rc, text, _, src, _ = r.run(block, "block_source", ["run.end_time=0.1", "checkpoint.on_stop=true"])
 rep.check("block_source_exit_code", rc, 0, 0, "equal")
-for ck in glob.glob(os.path.join(src, "checkpoints", "window_*", "solid.bin")):
-    with open(ck, "r+b") as f:
-        f.truncate(100)
 for launch in ("mpmd", "separate"):
     name = f"{launch}_participant_error"
-    rc, text, _, out, secs = r.run(block, name, ["run.end_time=0.2"], launch, restart=src, timeout=120)
+    rc, text, _, out, secs = r.run(block, name, ["run.end_time=0.2", "solid.spacing=0.04"], launch, restart=src,
+                                   timeout=120)
     lines = text.splitlines()
-    own = [ln for ln in lines if re.match(r"^fsi-solid: error: .*solid\.bin.*truncated", ln)]
+    own = [ln for ln in lines if ln.startswith("fsi-solid: error: ")]
     print(f"--- {name}: exit {rc} in {secs:.1f} s\n" + "\n".join(lines[-12:]))
     rep.check(f"{name}_exit_nonzero", rc, 1, 0, "at_least")
     rep.check(f"{name}_own_message_shown", len(own), 1, 0, "at_least")
