@@ -12,6 +12,8 @@ import time
 STOP_GRACE_S = 5.0  # SIGTERM to SIGKILL when stopping the job
 FAIL_GRACE_S = 15.0  # after the first failure, how long the others get to end by themselves
 ERROR_RE = re.compile(rb"^(\S+): (error|blow-up|verification failed)\b")
+# lines every rank of a program prints alike: shown once
+REPEATED_RE = re.compile(rb"^\S+( \S+)?: (error|blow-up|peer failure)\b")
 # mpirun's reports of the first failing rank: a non-zero exit, or a death by a signal
 COUPLER_GONE_RE = re.compile(rb"the coupler (died|is gone)")
 COUPLER_BLAMES_RE = re.compile(rb"^fsi-coupler: .*participant '([^']+)' (failed|died)")
@@ -58,12 +60,12 @@ class Supervisor:
         self.partial[key] = rest
         out = []
         for ln in lines:
-            if ERROR_RE.match(ln):
+            if REPEATED_RE.match(ln):
                 if ln in self.errors_seen:
                     continue
                 self.errors_seen.add(ln)
-                if self.first_error is None:
-                    self.first_error = ln.decode(errors="replace")
+            if ERROR_RE.match(ln) and self.first_error is None:
+                self.first_error = ln.decode(errors="replace")
             if COUPLER_GONE_RE.search(ln):
                 self.coupler_gone = True
             m = COUPLER_BLAMES_RE.match(ln)
