@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 
@@ -75,8 +76,13 @@ void AdvanceRules::run(const AdvanceCommand& a, std::size_t received, DoneReport
   solver_.window_metrics(report.metrics);
 }
 
-int serve(Participant& link, CoupledSolver& solver, const std::string& name) {
+int serve(Participant& link, CoupledSolver& solver, const std::string& name, std::string* error) {
   AdvanceRules rules(solver, name);
+  const auto failed = [&](const std::string& message, ErrorKind kind, ExitStatus status) {
+    link.error(message, kind);
+    if (error) *error = message;
+    return exit_code(status);
+  };
   for (;;) {
     const Command c = link.next_command();  // PeerFailure: to the caller
     const double start = wall_seconds();
@@ -114,14 +120,11 @@ int serve(Participant& link, CoupledSolver& solver, const std::string& name) {
     } catch (const PeerFailure&) {
       throw;
     } catch (const BlowUpError& e) {
-      link.error(name + ": " + e.what(), ErrorKind::BlowUp);
-      return exit_code(ExitStatus::BlowUp);
+      return failed(name + ": " + e.what(), ErrorKind::BlowUp, ExitStatus::BlowUp);
     } catch (const UserError& e) {
-      link.error(name + ": " + e.what(), ErrorKind::User);
-      return exit_code(ExitStatus::UserError);
+      return failed(name + ": " + e.what(), ErrorKind::User, ExitStatus::UserError);
     } catch (const std::exception& e) {
-      link.error(name + ": internal error: " + e.what(), ErrorKind::Internal);
-      return exit_code(ExitStatus::Internal);
+      return failed(name + ": internal error: " + e.what(), ErrorKind::Internal, ExitStatus::Internal);
     }
   }
 }
@@ -134,10 +137,20 @@ int run_participant(const ProgramArgs& args, const config::Scene& scene, const P
   try {
     Participant link = join_coupled_run(args, scene, spec.name, spec.role, spec.capabilities);
     std::unique_ptr<CoupledSolver> solver = make_solver(link);
-    return serve(link, *solver, spec.name);
+    std::string error;
+    const int status = serve(link, *solver, spec.name, &error);
+    // MPI_Finalize (the session's destructor) waits for every program of an MPMD job: say why first
+    if (status != exit_code(ExitStatus::Ok)) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "%s: error: %s\n", args.program.c_str(), error.c_str());
+      std::fflush(stderr);
+    }
+    return status;
   } catch (const PeerFailure& e) {
     exit_without_finalize(args.program + " " + spec.name + ": peer failure: " + e.what(),
                           exit_code(ExitStatus::DeadPeer));
+  } catch (const UserError& e) {
+    exit_without_finalize(args.program + ": error: " + e.what(), exit_code(ExitStatus::UserError));
   }
 }
 

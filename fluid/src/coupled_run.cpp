@@ -18,12 +18,19 @@
 #include "fsi/config.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
+#include "fsi/phase_settings.hpp"
 #include "fsi/serve.hpp"
 
 namespace fsi::fluid {
 
 namespace {
 namespace fs = std::filesystem;
+
+// Schedule-phase settings (docs/protocol.md, Advance.settings): none for the fluid yet. Used at
+// run time and by --check.
+[[noreturn]] void check_phase_setting(const std::string& key, const std::string& value) {
+  throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value + ")");
+}
 
 class CoupledFluid final : public fsi::CoupledSolver {
  public:
@@ -43,8 +50,7 @@ class CoupledFluid final : public fsi::CoupledSolver {
   void save() override { saved_ = driver_.state(); }  // same-size vectors: a copy, no allocation
   void restore() override { driver_.state() = saved_; }
   void apply_setting(const std::string& key, const std::string& value) override {
-    // schedule phases: none for the fluid yet
-    throw fsi::UserError("fsi-fluid has no phase setting \"" + key + "\" (" + key + "=" + value + ")");
+    check_phase_setting(key, value);
   }
 
   void advance(const fsi::Window& w) override {
@@ -167,6 +173,7 @@ int coupled_main(const fsi::ProgramArgs& args) {
   scene.validate(fluid_program_schema(), {"*"});
   RunConfig config = read_run_config(scene);
   if (args.check) {
+    fsi::config::check_phase_settings(scene, args.name.empty() ? "fluid" : args.name, check_phase_setting);
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
   }
