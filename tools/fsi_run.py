@@ -70,11 +70,53 @@ def mpirun_base(extra=()):
     return ["mpirun", "--oversubscribe", *extra]
 
 
+class RunLog:
+    """run.log: a failed write (a full disk) is reported once, in one line naming the file; the
+    programs' output then goes on to the terminal only and the run ends non-zero."""
+
+    def __init__(self, path):
+        self.path, self.failed = path, None
+        try:
+            self.f = open(path, "ab")
+        except OSError as e:
+            self.f = None
+            self._fail(e)
+
+    def _fail(self, e):
+        self.failed = e.strerror or str(e)
+        print(f"fsi run: cannot write {self.path}: {self.failed} (output goes on to the terminal only)",
+              file=sys.stderr, flush=True)
+
+    def write(self, data):
+        if self.f is None:
+            return
+        try:
+            self.f.write(data)
+            self.f.flush()
+        except OSError as e:
+            self.f = None
+            self._fail(e)
+
+    def close(self):
+        if self.f is not None:
+            try:
+                self.f.close()
+            except OSError as e:
+                self._fail(e)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
 def run_logged(cmds, log, env):
     """Starts every command, streams their output to the terminal and the log, returns the
-    first non-zero exit code (or 0). When one fails, the others get SIGTERM, then SIGKILL."""
+    first non-zero exit code (or 0; 1 when run.log could not be written). When one fails, the
+    others get SIGTERM, then SIGKILL."""
     procs = []
-    with open(log, "ab") as logf:
+    with RunLog(log) as logf:
         for c in cmds:
             print("+ " + " ".join(c), flush=True)
             logf.write(("+ " + " ".join(c) + "\n").encode())
@@ -98,7 +140,6 @@ def run_logged(cmds, log, env):
                 sys.stdout.buffer.write(data)
                 sys.stdout.flush()
                 logf.write(data)
-                logf.flush()
             for p in procs:
                 rc = p.poll()
                 if rc not in (None, 0) and not first_fail:
@@ -114,6 +155,8 @@ def run_logged(cmds, log, env):
             if p.returncode:
                 print(f"fsi run: '{os.path.basename(c[c.index('-np') + 2])} ...' exited with status {p.returncode}"
                       f" (see {log})", file=sys.stderr)
+    if logf.failed and not first_fail:
+        first_fail = 1
     return first_fail
 
 
@@ -139,8 +182,14 @@ def main():
             if args.restart and os.path.abspath(args.restart) == out:
                 die("--restart DIR must differ from the output directory (the run writes a new one)")
             shutil.rmtree(out)
-        os.makedirs(out)
-        shutil.copy(resolved, os.path.join(out, "scene.toml"))
+        target = out
+        try:
+            os.makedirs(out)
+            target = os.path.join(out, "scene.toml")
+            shutil.copy(resolved, target)
+        except OSError as e:
+            shutil.rmtree(out, ignore_errors=True)  # nothing half-made stays behind
+            die(f"cannot write {target}: {e.strerror or e}")
     scene = os.path.join(out, "scene.toml")
     log = os.path.join(out, "run.log")
     env = dict(os.environ)

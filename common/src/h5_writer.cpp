@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "fsi/error.hpp"
+#include "fsi/output.hpp"
 
 #ifndef H5_HAVE_PARALLEL
 #error "poroFSI needs the MPI-enabled HDF5 (Debian: libhdf5-openmpi-dev)"
@@ -182,7 +183,12 @@ H5SnapshotWriter::H5SnapshotWriter(MPI_Comm comm, std::filesystem::path path)
   }
 }
 
-H5SnapshotWriter::~H5SnapshotWriter() { release(); }
+H5SnapshotWriter::~H5SnapshotWriter() {
+  const bool unfinished = file_ >= 0;
+  release();
+  // error unwinding (a failed write, a full disk): no half-written temporary stays behind
+  if (unfinished && rank_ == 0) remove_quietly(tmp_path_);
+}
 
 void H5SnapshotWriter::release() noexcept {
   if (lcpl_ >= 0) H5Pclose(lcpl_);
@@ -336,7 +342,10 @@ void H5SnapshotWriter::close() {
   file_ = -1;
   int ok = status >= 0 ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm_);
-  if (!ok) throw UserError("HDF5 failed to close " + tmp_path_.string() + " (disk full?)");
+  if (!ok) {
+    if (rank_ == 0) remove_quietly(tmp_path_);
+    throw UserError("cannot write " + path_.string() + ": HDF5 failed to flush and close it (disk full?)");
+  }
   std::string failure;
   if (rank_ == 0) {
     std::error_code ec;
@@ -344,6 +353,7 @@ void H5SnapshotWriter::close() {
     if (ec) {
       ok = 0;
       failure = ec.message();
+      remove_quietly(tmp_path_);
     }
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);  // also a barrier: the final file exists after this

@@ -1,28 +1,67 @@
 // Atomic files, metrics.json and history.csv (see fsi/output.hpp).
 #include "fsi/output.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iomanip>
 #include <sstream>
-#include <unistd.h>
 
 #include "fsi/error.hpp"
 
 namespace fsi {
 
+namespace {
+
+std::string reason() { return std::strerror(errno); }
+
+// Writes all n bytes (write(2) may write fewer); false with errno set on failure.
+bool write_all(int fd, const char* data, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, data, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      if (w == 0) errno = ENOSPC;
+      return false;
+    }
+    data += w;
+    n -= std::size_t(w);
+  }
+  return true;
+}
+
+}  // namespace
+
+void remove_quietly(const std::filesystem::path& path) noexcept {
+  std::error_code ec;
+  std::filesystem::remove_all(path, ec);
+}
+
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw UserError("cannot write '" + tmp.string() + "'");
-    out << content;
-    out.flush();
-    if (!out) throw UserError("write failed for '" + tmp.string() + "' (disk full?)");
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw UserError("cannot write '" + path.string() + "': " + reason());
+  // fsync before the rename: after a crash the new name holds the whole content, not a hole.
+  const bool written = write_all(fd, content.data(), content.size()) && ::fsync(fd) == 0;
+  const std::string why = written ? std::string() : reason();
+  const bool closed = ::close(fd) == 0;
+  if (!written || !closed) {
+    const std::string close_why = closed ? std::string() : reason();
+    remove_quietly(tmp);
+    throw UserError("cannot write '" + path.string() + "': " + (written ? close_why : why));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw UserError("cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + ec.message());
+  if (ec) {
+    remove_quietly(tmp);
+    throw UserError("cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + ec.message());
+  }
 }
 
 bool Check::passed() const {
@@ -103,21 +142,78 @@ void Metrics::write(const std::filesystem::path& path, double wall_time_s) const
 }
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns, bool append)
-    : out_(path, append ? std::ios::app : std::ios::trunc), ncols_(columns.size()) {
-  if (!out_) throw UserError("cannot write '" + path.string() + "'");
-  out_ << std::setprecision(17);
-  if (!append) {
-    for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
-    out_ << "\n";
-    out_.flush();
+    : path_(path), ncols_(columns.size()) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC), 0644);
+  if (fd_ < 0) throw UserError("cannot write '" + path.string() + "': " + reason());
+  struct stat st {};
+  good_size_ = ::fstat(fd_, &st) == 0 ? static_cast<long long>(st.st_size) : 0;
+  line_.reserve(32 * (ncols_ + 1));
+  if (good_size_ == 0) {
+    for (std::size_t i = 0; i < columns.size(); ++i) line_ += (i ? "," : "") + columns[i];
+    line_ += '\n';
+    try {
+      write_line(0);
+    } catch (...) {
+      ::close(fd_);
+      fd_ = -1;
+      throw;
+    }
   }
 }
 
-void CsvWriter::row(const std::vector<double>& values) {
+CsvWriter::~CsvWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CsvWriter::write_line(long long row_number) {
+  if (!write_all(fd_, line_.data(), line_.size())) {
+    const std::string why = reason();
+    // Cut a partly written row off, so the file stays a valid table of complete rows.
+    const bool cut = ::ftruncate(fd_, good_size_) == 0;
+    const std::string what = row_number == 0 ? "the header" : "row " + std::to_string(row_number);
+    throw UserError("cannot write " + what + " to '" + path_.string() + "': " + why + " (" +
+                    (cut ? "the file keeps its " + std::to_string(rows_) + " complete rows"
+                         : "the file may end with a partial row") +
+                    ")");
+  }
+  good_size_ += static_cast<long long>(line_.size());
+  line_.clear();
+}
+
+void CsvWriter::row(const std::vector<double>& values) { row(std::span<const double>(values)); }
+
+void CsvWriter::row(std::span<const double> values) {
   FSI_ASSERT(values.size() == ncols_);
-  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
-  out_ << "\n";
-  out_.flush();
+  line_.clear();
+  char buf[32];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) line_ += ',';
+    // shortest text that reads back to the same double (exact, like %.17g but shorter)
+    const auto r = std::to_chars(buf, buf + sizeof buf, values[i]);
+    line_.append(buf, r.ptr);
+  }
+  line_ += '\n';
+  write_line(rows_ + 1);
+  ++rows_;
+}
+
+void copy_csv_rows_before(const std::filesystem::path& from, const std::filesystem::path& to,
+                          std::int64_t next_index) {
+  std::ifstream in(from);
+  std::string line, kept;
+  if (!std::getline(in, line)) return;
+  kept += line + "\n";
+  for (long long n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    std::int64_t index = 0;
+    const auto r = std::from_chars(line.data(), line.data() + line.size(), index);
+    if (r.ec != std::errc() || (r.ptr != line.data() + line.size() && *r.ptr != ','))
+      throw UserError("'" + from.string() + "' line " + std::to_string(n) +
+                      ": expected a row starting with an integer index");
+    if (index < next_index) kept += line + "\n";
+  }
+  if (in.bad()) throw UserError("cannot read '" + from.string() + "': " + reason());
+  write_file_atomic(to, kept);
 }
 
 }  // namespace fsi

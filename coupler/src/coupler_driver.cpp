@@ -86,15 +86,7 @@ LoopState load_state(const std::string& bytes, std::string& scheme_bytes) {
 
 // Copies the rows of an earlier run's history.csv for windows before `next_window`.
 void copy_history(const fs::path& from, const fs::path& to, std::int64_t next_window) {
-  std::ifstream in(from);
-  std::ofstream out(to, std::ios::trunc);
-  std::string line;
-  if (!std::getline(in, line)) return;
-  out << line << "\n";
-  while (std::getline(in, line)) {
-    const std::int64_t w = std::stoll(line.substr(0, line.find(',')));
-    if (w < next_window) out << line << "\n";
-  }
+  fsi::copy_csv_rows_before(from, to, next_window);
 }
 
 class ProgressLine {
@@ -183,8 +175,9 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
   const fs::path history_path = out_dir / "history.csv";
   bool append_history = false;
   if (!args.restart_dir.empty()) {
-    auto dir = CheckpointStore::latest(args.restart_dir);
-    if (!dir) throw UserError("--restart " + args.restart_dir + ": no complete checkpoint in " + args.restart_dir + "/checkpoints");
+    const auto choice = CheckpointStore::newest_intact(args.restart_dir);
+    for (const auto& why : choice.skipped) std::printf("[coupler] --restart: skipping checkpoint %s\n", why.c_str());
+    const fs::path* dir = &choice.dir;
     std::string scheme_bytes;
     st = load_state(CheckpointStore::read_coupler_state(*dir), scheme_bytes);
     scheme = make_scheme(phases[st.phase].scheme_name, phases[st.phase].scheme, first, second);
@@ -201,10 +194,10 @@ int run_coupler(const fsi::config::Scene& scene, const fsi::ProgramArgs& args) {
   fsi::CsvWriter history(history_path, columns, append_history);
 
   auto checkpoint = [&](std::int64_t last_window) {
-    const fs::path dir = store.begin(last_window);
-    for (PeerParticipant* p : {&first, &second}) p->link().start_checkpoint(std::uint64_t(last_window), fs::absolute(dir).string());
+    auto pending = store.begin(last_window);  // removed again unless committed
+    for (PeerParticipant* p : {&first, &second}) p->link().start_checkpoint(std::uint64_t(last_window), fs::absolute(pending.dir()).string());
     for (PeerParticipant* p : {&first, &second}) p->link().finish();
-    store.commit(last_window, save_state(st, *scheme));
+    pending.commit(save_state(st, *scheme));
   };
 
   ProgressLine progress(t_end, scene.table("output").real("progress_interval"));

@@ -58,12 +58,17 @@ class CoupledFluid {
           break;
         }
         case fsi::CommandKind::Checkpoint:
-          write_checkpoint(fs::path(c.directory) / (name_ + ".h5"), driver_.state(), driver_.grid(),
-                           driver_.comm());
-          link_.done(report);
-          break;
         case fsi::CommandKind::Restore:
-          driver_.prepare(fs::path(c.directory) / (name_ + ".h5"));
+          try {  // a full disk or a damaged file: the coupler hears why (naming the file)
+            if (c.kind == fsi::CommandKind::Checkpoint)
+              write_checkpoint(fs::path(c.directory) / (name_ + ".h5"), driver_.state(), driver_.grid(),
+                               driver_.comm());
+            else
+              driver_.prepare(fs::path(c.directory) / (name_ + ".h5"));
+          } catch (const fsi::UserError& e) {
+            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::User);
+            return 1;
+          }
           link_.done(report);
           break;
         case fsi::CommandKind::Stop:

@@ -50,8 +50,7 @@ FluidDriver::~FluidDriver() = default;
 
 void FluidDriver::prepare(const std::filesystem::path& restart) {
   if (!restart.empty()) {
-    last_checkpoint_ = find_checkpoint(restart);
-    read_checkpoint(last_checkpoint_, state_, grid_, comm());
+    last_checkpoint_ = restore_newest_checkpoint(restart, state_, grid_, comm());
     stepper_->fill_velocity_ghosts(state_.vel);
     stepper_->fill_pressure_ghosts(state_.p);
   } else {

@@ -1,11 +1,13 @@
 // fsi-oscillator: one mass of the verification oscillator as a coupled participant.
 // Mass 2 receives "position" (x1) and sends "force"; mass 1 receives "force" and sends
 // "position" (oscillator/include/oscillator/mass.hpp).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "fsi/bootstrap.hpp"
@@ -37,13 +39,10 @@ int serve(fsi::Participant& link, const fsi::config::Scene& scene, const fsi::Pr
   const fsi::coupling::OscillatorExact exact(params);
   const int idx = mass.which() - 1;
   const bool root = link.rank() == 0;
-  std::ofstream trajectory;
+  std::optional<fsi::CsvWriter> trajectory;  // checked writes: a full disk is an error naming the file
   bool write_trajectory = own.boolean("trajectory");
-  if (root) {
-    trajectory.open(fs::path(args.out_dir) / (args.name + ".csv"), std::ios::app);
-    trajectory.precision(17);
-    if (trajectory.tellp() == 0) trajectory << "t,x,v,x_exact\n";
-  }
+  if (root) trajectory.emplace(fs::path(args.out_dir) / (args.name + ".csv"),
+                               std::vector<std::string>{"t", "x", "v", "x_exact"}, true);
   double error_max = 0.0, t_now = 0.0;
   std::uint64_t last_window = ~0ull;
   bool pending = false;  // the last advanced window is not yet known to be accepted
@@ -54,7 +53,7 @@ int serve(fsi::Participant& link, const fsi::config::Scene& scene, const fsi::Pr
     const double x_exact = exact.at(t_now).x[idx];
     error_max = std::max(error_max, std::abs(mass.position() - x_exact));
     if (root && write_trajectory)
-      trajectory << t_now << "," << mass.position() << "," << mass.velocity() << "," << x_exact << "\n";
+      trajectory->row(std::array<double, 4>{t_now, mass.position(), mass.velocity(), x_exact});
   };
   fsi::InterfaceData in, out({{mass.which() == 1 ? OscillatorMass::position_field : OscillatorMass::force_field, 1}}, 1);
   out.ids()[0] = 0;

@@ -1,8 +1,11 @@
 #include "fsi/solid/checkpoint.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <string>
 #include <vector>
 
 #include "fsi/error.hpp"
@@ -12,13 +15,25 @@
 namespace fsi::solid {
 
 namespace {
-constexpr char kMagic[8] = {'F', 'S', 'I', 'S', 'O', 'L', '1', '\0'};
+// v2 added the spacing and the horizon factor (a restart names the key that changed).
+constexpr char kMagic[8] = {'F', 'S', 'I', 'S', 'O', 'L', '2', '\0'};
 
 struct Header {
   char magic[8];
   std::int64_t n_global, n_bonds, step, broken;
-  double time, fracture_energy;
+  double time, fracture_energy, spacing, horizon_factor;
 };
+
+// Bytes of a checkpoint with n particles and nb directed bonds: header, x y z vx vy vz, weights.
+std::uint64_t file_bytes(std::int64_t n, std::int64_t nb) {
+  return sizeof(Header) + 6 * std::uint64_t(n) * sizeof(double) + std::uint64_t(nb) * sizeof(float);
+}
+
+std::string text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
 
 // Gathers a per-rank array into `out` on rank 0 (concatenated in rank order).
 template <class T>
@@ -35,6 +50,17 @@ void gather(const SolidModel& m, const T* data, std::int64_t n, std::vector<T>& 
   if (m.rank == 0) out.resize(std::size_t(total) / sizeof(T));
   MPI_Gatherv(data, bytes, MPI_BYTE, out.data(), counts.data(), displs.data(), MPI_BYTE, 0, m.comm);
 }
+
+// Rank 0's error (empty: none) on every rank, so all ranks throw together instead of waiting
+// in the next collective for a rank that left.
+void throw_on_all(const SolidModel& m, std::string error) {
+  int n = int(error.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, m.comm);
+  if (n == 0) return;
+  error.resize(std::size_t(n));
+  MPI_Bcast(error.data(), n, MPI_CHAR, 0, m.comm);
+  throw UserError(error);
+}
 }  // namespace
 
 void write_checkpoint(const SolidModel& m, const std::filesystem::path& path) {
@@ -43,10 +69,12 @@ void write_checkpoint(const SolidModel& m, const std::filesystem::path& path) {
   double fe = 0.0;
   MPI_Allreduce(&m.fracture_energy_local, &fe, 1, MPI_DOUBLE, MPI_SUM, m.comm);
   const std::int64_t broken = m.global_broken_bonds();
-  std::ostringstream out(std::ios::binary);
+  std::string out;
   std::vector<double> buf;
   std::vector<float> wbuf;
+  auto append = [&out](const void* p, std::size_t bytes) { out.append(static_cast<const char*>(p), bytes); };
   if (m.rank == 0) {
+    out.reserve(file_bytes(std::int64_t(m.lattice.size()), nb_g));
     Header h{};
     std::memcpy(h.magic, kMagic, 8);
     h.n_global = std::int64_t(m.lattice.size());
@@ -55,38 +83,74 @@ void write_checkpoint(const SolidModel& m, const std::filesystem::path& path) {
     h.broken = broken;
     h.time = m.time;
     h.fracture_energy = fe;
-    out.write(reinterpret_cast<const char*>(&h), sizeof(h));
+    h.spacing = m.params.spacing;
+    h.horizon_factor = m.params.horizon_factor;
+    append(&h, sizeof h);
   }
   for (const auto* a : {&m.x, &m.y, &m.z, &m.vx, &m.vy, &m.vz}) {
     gather(m, a->data(), m.n_own, buf);
-    if (m.rank == 0) out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(buf.size() * sizeof(double)));
+    if (m.rank == 0) append(buf.data(), buf.size() * sizeof(double));
   }
   gather(m, m.bonds.w.data(), nb, wbuf);
+  std::string error;
   if (m.rank == 0) {
-    out.write(reinterpret_cast<const char*>(wbuf.data()), std::streamsize(wbuf.size() * sizeof(float)));
-    write_file_atomic(path, out.str());
+    append(wbuf.data(), wbuf.size() * sizeof(float));
+    try {
+      write_file_atomic(path, out);
+    } catch (const UserError& e) {
+      error = std::string("solid checkpoint: ") + e.what();
+    }
   }
-  MPI_Barrier(m.comm);
+  throw_on_all(m, error);
 }
 
 void read_checkpoint(SolidModel& m, const std::filesystem::path& path) {
+  const std::string file = "solid checkpoint '" + path.string() + "'";
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("solid.restart: cannot read checkpoint '" + path.string() + "'");
+  if (!in) throw UserError("cannot read " + file + ": " + std::strerror(errno));
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
   Header h{};
   in.read(reinterpret_cast<char*>(&h), sizeof(h));
   std::int64_t nb = std::int64_t(m.bonds.size()), nb_g = 0;
   MPI_Allreduce(&nb, &nb_g, 1, MPI_INT64_T, MPI_SUM, m.comm);
-  if (!in || std::memcmp(h.magic, kMagic, 8) != 0)
-    throw UserError("solid.restart: '" + path.string() + "' is not a solid checkpoint");
+  if (!in || std::memcmp(h.magic, kMagic, 7) != 0)
+    throw UserError(file + " is not a solid checkpoint (no FSISOL header)");
+  if (h.magic[6] != kMagic[6])
+    throw UserError(file + " has format " + std::string(h.magic, 7) + ", this fsi-solid reads " +
+                    std::string(kMagic, 7) + " (written by another version)");
+  if (h.n_global < 0 || h.n_bonds < 0 || ec || size != file_bytes(h.n_global, h.n_bonds))
+    throw UserError(file + " has " + std::to_string(size) + " bytes, its header (" + std::to_string(h.n_global) +
+                    " particles, " + std::to_string(h.n_bonds) + " bonds) needs " +
+                    std::to_string(file_bytes(h.n_global, h.n_bonds)) + " (truncated or damaged)");
+  if (h.spacing != m.params.spacing)
+    throw UserError("solid.spacing: " + file + " was written with spacing " + text(h.spacing) +
+                    " m, the scene has " + text(m.params.spacing) + " m (restart with the scene that wrote it)");
+  if (h.horizon_factor != m.params.horizon_factor)
+    throw UserError("solid.horizon_factor: " + file + " was written with " + text(h.horizon_factor) +
+                    ", the scene has " + text(m.params.horizon_factor));
   if (h.n_global != std::int64_t(m.lattice.size()) || h.n_bonds != nb_g)
-    throw UserError("solid.restart: checkpoint '" + path.string() +
-                    "' was written for another geometry / spacing / horizon");
+    throw UserError(file + " holds " + std::to_string(h.n_global) + " particles and " + std::to_string(h.n_bonds) +
+                    " bonds, the scene's solid has " + std::to_string(m.lattice.size()) + " and " +
+                    std::to_string(nb_g) + ": its geometry (solid.geometry, dimension, regions) changed");
+  if (!std::isfinite(h.time) || h.step < 0 || h.broken < 0 || h.broken > h.n_bonds || !std::isfinite(h.fracture_energy))
+    throw UserError(file + " has a damaged header (time " + text(h.time) + " s, step " + std::to_string(h.step) +
+                    ", broken bonds " + std::to_string(h.broken) + ")");
   const auto N = std::size_t(h.n_global);
   std::vector<double> buf(N);
+  const char* names[6] = {"x", "y", "z", "vx", "vy", "vz"};
+  int q = 0;
   for (auto* a : {&m.x, &m.y, &m.z, &m.vx, &m.vy, &m.vz}) {
     in.read(reinterpret_cast<char*>(buf.data()), std::streamsize(N * sizeof(double)));
+    if (!in) throw UserError("cannot read " + file + " (" + names[q] + "): " + std::strerror(errno));
+    // every rank reads the whole array, so every rank finds the same bad value
+    for (std::size_t i = 0; i < N; ++i)
+      if (!std::isfinite(buf[i]))
+        throw UserError(file + ": " + names[q] + " of particle " + std::to_string(i) + " is " + text(buf[i]) +
+                        " (damaged, or written after a blow-up)");
     std::copy(buf.begin() + std::ptrdiff_t(m.block.first), buf.begin() + std::ptrdiff_t(m.block.first + m.n_own),
               a->begin());
+    ++q;
   }
   // Bond weights: this rank's bonds start after those of the lower ranks.
   std::int64_t first_bond = 0;
@@ -94,7 +158,18 @@ void read_checkpoint(SolidModel& m, const std::filesystem::path& path) {
   if (m.rank == 0) first_bond = 0;
   in.seekg(std::streamoff(first_bond) * std::streamoff(sizeof(float)), std::ios::cur);
   in.read(reinterpret_cast<char*>(m.bonds.w.data()), std::streamsize(std::size_t(nb) * sizeof(float)));
-  if (!in) throw UserError("solid.restart: checkpoint '" + path.string() + "' is truncated");
+  long long bad = 0, first_bad = -1;
+  for (std::int64_t b = 0; b < nb; ++b)
+    if (!std::isfinite(m.bonds.w[std::size_t(b)])) {
+      if (bad++ == 0) first_bad = first_bond + b;
+    }
+  long long bad_all[2] = {bad, first_bad < 0 ? h.n_bonds : first_bad}, bad_g[2] = {0, 0};
+  MPI_Allreduce(&bad_all[0], &bad_g[0], 1, MPI_LONG_LONG, MPI_SUM, m.comm);
+  MPI_Allreduce(&bad_all[1], &bad_g[1], 1, MPI_LONG_LONG, MPI_MIN, m.comm);
+  if (!in) throw UserError("cannot read the bond weights of " + file);
+  if (bad_g[0] > 0)
+    throw UserError(file + ": " + std::to_string(bad_g[0]) + " bond weights are not finite (the first is bond " +
+                    std::to_string(bad_g[1]) + "; damaged)");
   m.time = h.time;
   m.step = h.step;
   m.broken_bonds = m.rank == 0 ? h.broken : 0;

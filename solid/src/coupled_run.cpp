@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "fsi/bootstrap.hpp"
@@ -65,15 +66,21 @@ class CoupledSolid {
           link_.done(report, out_part_);
           break;
         case fsi::CommandKind::Checkpoint:
-          write_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
-          write_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
-          link_.done(report);
-          break;
         case fsi::CommandKind::Restore:
-          read_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
-          read_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
-          solver_.integrator().compute_forces();
-          solver_.markers();
+          try {  // a full disk or a damaged file: the coupler hears why (naming the file)
+            if (c.kind == fsi::CommandKind::Checkpoint) {
+              write_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
+              write_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
+            } else {
+              read_checkpoint(m_, fs::path(c.directory) / (name_ + ".bin"));
+              read_impulse(fs::path(c.directory) / (name_ + "_impulse.txt"));
+              solver_.integrator().compute_forces();
+              solver_.markers();
+            }
+          } catch (const fsi::UserError& e) {
+            link_.error(name_ + ": " + e.what(), fsi::ErrorKind::User);
+            return 1;
+          }
           link_.done(report);
           break;
         case fsi::CommandKind::Stop:
@@ -275,7 +282,7 @@ class CoupledSolid {
   // One CSV per rank: the owned markers with the tractions they received in the last window.
   void write_interface() {
     const SurfaceMarkers& mk = solver_.markers();
-    std::ofstream f(out_ / ("interface_r" + std::to_string(link_.rank()) + ".csv"));
+    std::ostringstream f;  // written atomically and checked (a full disk names the file)
     f.precision(17);
     f << "id,x,y,z,nx,ny,nz,area,tx,ty,tz\n";
     for (std::size_t k = 0; k < mk.size(); ++k) {
@@ -284,7 +291,7 @@ class CoupledSolid {
       for (int c = 0; c < 3; ++c) f << "," << traction_[3 * k + std::size_t(c)];
       f << "\n";
     }
-    if (!f) throw fsi::UserError("cannot write " + (out_ / "interface.csv").string());
+    fsi::write_file_atomic(out_ / ("interface_r" + std::to_string(link_.rank()) + ".csv"), f.str());
   }
 
   SolidSolver& solver_;

@@ -76,6 +76,18 @@ class Report:
         self.values[name] = v
         print(f"value: {name} = {v!r}", flush=True)
 
+    def skip(self, reason, code=77):
+        """The test cannot run here (e.g. no permission to mount): metrics.json and stdout say
+        so, and the exit code (77, ctest's SKIP_RETURN_CODE) makes ctest report it as skipped."""
+        doc = dict(scene=self.scene, passed=None, skipped=True, reason=reason, wall_time_s=time.time() - self.t0,
+                   checks=self.checks, values=self.values)
+        tmp = self.path + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(doc, f, indent=2)
+        os.replace(tmp, self.path)
+        print(f"SKIPPED: {self.scene}: {reason}", flush=True)
+        sys.exit(code)
+
     def finish(self):
         passed = all(c["passed"] for c in self.checks) and bool(self.checks)
         doc = dict(scene=self.scene, passed=passed, wall_time_s=time.time() - self.t0, checks=self.checks,

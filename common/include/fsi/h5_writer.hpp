@@ -59,7 +59,7 @@ class H5SnapshotWriter {
   // when the file cannot be created (e.g. the directory does not exist).
   H5SnapshotWriter(MPI_Comm comm, std::filesystem::path path);
   // Closes the HDF5 handles without renaming when close() was not called (error unwinding):
-  // the ".tmp" file stays behind and the final path is untouched.
+  // rank 0 removes the ".tmp" file and the final path is untouched.
   ~H5SnapshotWriter();
   H5SnapshotWriter(const H5SnapshotWriter&) = delete;
   H5SnapshotWriter& operator=(const H5SnapshotWriter&) = delete;

@@ -231,6 +231,7 @@ TEST(H5Writer, FileAppearsOnlyAfterCloseAndUnclosedWriterLeavesOldFile) {
     w.write_points("a", b, second);
   }
   MPI_Barrier(MPI_COMM_WORLD);
+  EXPECT_FALSE(fs::exists(tmp));  // the abandoned temporary is removed
   const auto a = read_dataset<double>(file, "a");
   for (double v : a.values) EXPECT_EQ(v, 1.0);
 }
