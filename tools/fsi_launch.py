@@ -21,6 +21,50 @@ PROCESS_RE = re.compile(rb"Process name: \[\[\d+,\d+\],(\d+)\]|process rank (\d+
                         rb"on signal")
 
 
+class RunLog:
+    """run.log: a failed write (a full disk) is reported once, in one line naming the file; the
+    programs' output then goes on to the terminal only and the run ends non-zero."""
+
+    def __init__(self, path):
+        self.path, self.failed = path, None
+        try:
+            self.f = open(path, "ab")
+        except OSError as e:
+            self.f = None
+            self._fail(e)
+
+    def _fail(self, e):
+        self.failed = e.strerror or str(e)
+        print(f"fsi run: cannot write {self.path}: {self.failed} (output goes on to the terminal only)",
+              file=sys.stderr, flush=True)
+
+    def write(self, data):
+        if self.f is None:
+            return
+        try:
+            self.f.write(data)
+            self.f.flush()
+        except OSError as e:
+            self.f = None
+            self._fail(e)
+
+    def flush(self):
+        pass  # write() flushes
+
+    def close(self):
+        if self.f is not None:
+            try:
+                self.f.close()
+            except OSError as e:
+                self._fail(e)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
 class Supervisor:
     def __init__(self, log_path, env, ranks=(), start_timeout=None, start_marker=None, participants=None):
         """ranks: (display name, ranks) per MPMD app context in order, to name a failing rank's
@@ -91,8 +135,9 @@ class Supervisor:
         """Runs the commands (names: what each one is, for messages); returns the exit status."""
         old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
         try:
-            with open(self.log_path, "ab") as logf:
-                return self._run(cmds, names, logf)
+            with RunLog(self.log_path) as logf:
+                rc = self._run(cmds, names, logf)
+            return rc if rc or not logf.failed else 1
         finally:
             for s, h in old.items():
                 signal.signal(s, h)

@@ -117,11 +117,17 @@ def make_run_dir(out, args, resolved):
         if os.path.exists(out):
             shutil.rmtree(out)
         os.makedirs(out)
-        with open(os.path.join(out, fsi_checks.RUN_MARK), "w") as f:
-            f.write("a run directory of ./fsi run (./fsi run --force may replace it)\n")
-        shutil.copy(resolved, os.path.join(out, "scene.toml"))
     except OSError as e:
         die(f"cannot create the output directory '{out}': {e.strerror}")
+    target = os.path.join(out, fsi_checks.RUN_MARK)
+    try:
+        with open(target, "w") as f:
+            f.write("a run directory of ./fsi run (./fsi run --force may replace it)\n")
+        target = os.path.join(out, "scene.toml")
+        shutil.copy(resolved, target)
+    except OSError as e:
+        shutil.rmtree(out, ignore_errors=True)  # nothing half-made stays behind
+        die(f"cannot write {target}: {e.strerror or e}")
 
 
 def mpirun_base(extra=()):

@@ -1,8 +1,10 @@
 // One oscillator mass as a coupled solver (oscillator_solver.hpp).
 #include "oscillator/oscillator_solver.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "fsi/error.hpp"
@@ -32,10 +34,7 @@ OscillatorSolver::OscillatorSolver(const OscillatorParams& params, int which, st
       out_({{mass_.sends(), 1}}, 1) {
   out_.ids()[0] = which;
   if (!output_.trajectory.empty()) {
-    trajectory_.open(output_.trajectory, std::ios::app);
-    if (!trajectory_) throw UserError("cannot write " + output_.trajectory.string());
-    trajectory_.precision(17);
-    if (trajectory_.tellp() == 0) trajectory_ << "t,x,v,x_exact\n";
+    trajectory_.emplace(output_.trajectory, std::vector<std::string>{"t", "x", "v", "x_exact"}, true);
   }
 }
 
@@ -51,8 +50,8 @@ void OscillatorSolver::accept() {
   pending_ = false;
   const double x_exact = exact_.at(mass_.time()).x[std::size_t(mass_.which() - 1)];
   error_max_ = std::max(error_max_, std::abs(mass_.position() - x_exact));
-  if (trajectory_.is_open() && write_trajectory_)
-    trajectory_ << mass_.time() << "," << mass_.position() << "," << mass_.velocity() << "," << x_exact << "\n";
+  if (trajectory_ && write_trajectory_)
+    trajectory_->row(std::array<double, 4>{mass_.time(), mass_.position(), mass_.velocity(), x_exact});
 }
 
 void OscillatorSolver::advance(const fsi::Window& window) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -254,7 +255,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
   // One CSV per rank: the owned markers with the tractions they received in the last window.
   void write_interface() {
     const SurfaceMarkers& mk = solver_.markers();
-    std::ofstream f(out_ / ("interface_r" + std::to_string(rank_) + ".csv"));
+    std::ostringstream f;  // written atomically and checked (a full disk names the file)
     f.precision(17);
     f << "id,x,y,z,nx,ny,nz,area,tx,ty,tz\n";
     for (std::size_t k = 0; k < mk.size(); ++k) {
@@ -263,7 +264,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
       for (int c = 0; c < 3; ++c) f << "," << traction_[3 * k + std::size_t(c)];
       f << "\n";
     }
-    if (!f) throw fsi::UserError("cannot write " + (out_ / "interface.csv").string());
+    fsi::write_file_atomic(out_ / ("interface_r" + std::to_string(rank_) + ".csv"), f.str());
   }
 
   std::unique_ptr<SolidSolver> owned_solver_;

@@ -10,10 +10,11 @@
 // x_final, v_final, x_exact_final, error_final, substeps_total, t_final.
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <string>
 
 #include "fsi/coupled_solver.hpp"
+#include "fsi/output.hpp"
 #include "oscillator/exact.hpp"
 #include "oscillator/mass.hpp"
 
@@ -51,7 +52,7 @@ class OscillatorSolver final : public fsi::CoupledSolver {
   OscillatorExact exact_;
   std::string name_;
   OscillatorOutput output_;
-  std::ofstream trajectory_;
+  std::optional<fsi::CsvWriter> trajectory_;  // checked writes: a full disk is an error naming the file
   bool write_trajectory_;   // the setting in force for accepted rows
   bool next_trajectory_;    // the setting from the window being advanced on
   fsi::InterfaceData in_, out_;
