@@ -90,15 +90,7 @@ LoopState load_state(const std::string& bytes, std::string& scheme_bytes) {
 
 // Copies the rows of an earlier run's history.csv for windows before `next_window`.
 void copy_history(const fs::path& from, const fs::path& to, std::int64_t next_window) {
-  std::ifstream in(from);
-  std::ofstream out(to, std::ios::trunc);
-  std::string line;
-  if (!std::getline(in, line)) return;
-  out << line << "\n";
-  while (std::getline(in, line)) {
-    const std::int64_t w = std::stoll(line.substr(0, line.find(',')));
-    if (w < next_window) out << line << "\n";
-  }
+  fsi::copy_csv_rows_before(from, to, next_window);
 }
 
 class ProgressLine {
@@ -227,10 +219,9 @@ class CouplerRun {
     const fs::path history_path = out_dir_ / "history.csv";
     bool append_history = false;
     if (!args_.restart_dir.empty()) {
-      auto dir = CheckpointStore::latest(args_.restart_dir);
-      if (!dir)
-        throw UserError("--restart " + args_.restart_dir + ": no complete checkpoint in " + args_.restart_dir +
-                        "/checkpoints");
+      const auto choice = CheckpointStore::newest_intact(args_.restart_dir);
+      for (const auto& why : choice.skipped) std::printf("[coupler] --restart: skipping checkpoint %s\n", why.c_str());
+      const fs::path* dir = &choice.dir;
       std::string scheme_bytes;
       st_ = load_state(CheckpointStore::read_coupler_state(*dir), scheme_bytes);
       scheme_ = make_phase_scheme(st_.phase);
@@ -333,11 +324,11 @@ class CouplerRun {
   // Every participant writes its files into the partial directory, then the coupler its state.
   void checkpoint() {
     const std::int64_t last_window = st_.window - 1;
-    const fs::path dir = store_.begin(last_window);
+    auto pending = store_.begin(last_window);  // removed again unless committed
     for (PeerParticipant* p : peers())
-      p->link().start_checkpoint(std::uint64_t(last_window), fs::absolute(dir).string());
+      p->link().start_checkpoint(std::uint64_t(last_window), fs::absolute(pending.dir()).string());
     for (PeerParticipant* p : peers()) p->link().finish();
-    store_.commit(last_window, save_state(st_, *scheme_));
+    pending.commit(save_state(st_, *scheme_));
   }
 
   // Blow-up, convergence failure, bad input: stop the participants cleanly (final outputs).

@@ -19,6 +19,7 @@
 #include "fsi/config.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
+#include "fsi/phase_settings.hpp"
 #include "fsi/serve.hpp"
 #include "fsi/window_metrics_log.hpp"
 
@@ -26,6 +27,16 @@ namespace fsi::fluid {
 
 namespace {
 namespace fs = std::filesystem;
+
+// Schedule-phase settings (docs/protocol.md, Advance.settings): frozen_markers = true|false (a
+// rigid phase keeps its markers). Used at run time and by --check.
+void check_phase_setting(const std::string& key, const std::string& value) {
+  if (key != "frozen_markers")
+    throw fsi::UserError("fsi-fluid knows the phase setting \"frozen_markers\" (true|false), not \"" + key +
+                         "\" (" + key + "=" + value + ")");
+  if (value != "true" && value != "false")
+    throw fsi::UserError("phase setting fluid.frozen_markers must be true or false, got \"" + value + "\"");
+}
 
 class CoupledFluid final : public fsi::CoupledSolver {
  public:
@@ -53,11 +64,7 @@ class CoupledFluid final : public fsi::CoupledSolver {
   }
   // Schedule-phase settings: frozen_markers = true|false (a rigid phase keeps its markers).
   void apply_setting(const std::string& key, const std::string& value) override {
-    if (key != "frozen_markers")
-      throw fsi::UserError("fsi-fluid knows the phase setting \"frozen_markers\" (true|false), not \"" + key +
-                           "\" (" + key + "=" + value + ")");
-    if (value != "true" && value != "false")
-      throw fsi::UserError("phase setting fluid.frozen_markers must be true or false, got \"" + value + "\"");
+    check_phase_setting(key, value);
     interface_.set_frozen(value == "true");
   }
 
@@ -178,6 +185,7 @@ int coupled_main(const fsi::ProgramArgs& args) {
   RunConfig config = read_run_config(scene);
   const ChannelPlanes planes = read_channel_planes(scene, config.length);
   if (args.check) {
+    fsi::config::check_phase_settings(scene, args.name.empty() ? "fluid" : args.name, check_phase_setting);
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
   }

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,7 @@
 #include "fsi/config.hpp"
 #include "fsi/error.hpp"
 #include "fsi/output.hpp"
+#include "fsi/phase_settings.hpp"
 #include "fsi/serve.hpp"
 #include "fsi/program_args.hpp"
 #include "fsi/solid/calibration.hpp"
@@ -37,6 +39,25 @@ namespace fsi::solid {
 
 namespace {
 namespace fs = std::filesystem;
+
+// The schedule-phase settings fsi-solid accepts (docs/protocol.md, Advance.settings): breaking =
+// true|false, frozen = true|false, calibrate_exceedance = a probability in (0, 1). Throws
+// UserError otherwise; used at run time and by --check.
+void check_phase_setting(const std::string& key, const std::string& value) {
+  if (key == "calibrate_exceedance") {
+    char* end = nullptr;
+    const double p = std::strtod(value.c_str(), &end);
+    if (end == value.c_str() || *end != '\0' || !(p > 0.0 && p < 1.0))
+      throw fsi::UserError("phase setting solid.calibrate_exceedance must be a probability in (0, 1), got \"" +
+                           value + "\"");
+    return;
+  }
+  if (key != "breaking" && key != "frozen")
+    throw fsi::UserError("fsi-solid knows the phase settings \"breaking\", \"frozen\" (true|false) and "
+                         "\"calibrate_exceedance\" (a probability), not \"" + key + "\"");
+  if (value != "true" && value != "false")
+    throw fsi::UserError("phase setting solid." + key + " must be true or false, got \"" + value + "\"");
+}
 
 class CoupledSolid final : public fsi::CoupledSolver {
  public:
@@ -79,12 +100,8 @@ class CoupledSolid final : public fsi::CoupledSolver {
   // stay where they are); calibrate_exceedance = p (calibration.hpp: s0 from the current
   // stretches, once per run).
   void apply_setting(const std::string& key, const std::string& value) override {
+    check_phase_setting(key, value);
     if (key == "calibrate_exceedance") return calibrate(key, value);
-    if (key != "breaking" && key != "frozen")
-      throw fsi::UserError("fsi-solid knows the phase settings \"breaking\", \"frozen\" (true|false) and "
-                           "\"calibrate_exceedance\" (a probability), not \"" + key + "\"");
-    if (value != "true" && value != "false")
-      throw fsi::UserError("phase setting solid." + key + " must be true or false, got \"" + value + "\"");
     if (key == "breaking") solver_.set_breaking(value == "true");
     else frozen_ = value == "true";
   }
@@ -358,7 +375,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
   // One CSV per rank: the owned markers with the tractions they received in the last window.
   void write_interface() {
     const SurfaceMarkers& mk = solver_.markers();
-    std::ofstream f(out_ / ("interface_r" + std::to_string(rank_) + ".csv"));
+    std::ostringstream f;  // written atomically and checked (a full disk names the file)
     f.precision(17);
     f << "id,x,y,z,nx,ny,nz,area,tx,ty,tz\n";
     for (std::size_t k = 0; k < mk.size(); ++k) {
@@ -367,7 +384,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
       for (int c = 0; c < 3; ++c) f << "," << traction_[3 * k + std::size_t(c)];
       f << "\n";
     }
-    if (!f) throw fsi::UserError("cannot write " + (out_ / "interface.csv").string());
+    fsi::write_file_atomic(out_ / ("interface_r" + std::to_string(rank_) + ".csv"), f.str());
   }
 
   std::unique_ptr<SolidSolver> owned_solver_;
@@ -402,6 +419,11 @@ int serve(const fsi::ProgramArgs& args) {
   const SolidParams params = params_from_scene(scene);
   const MediumBox box = medium_box(scene, params.geometry);
   if (args.check) {
+    int check_argc = 0;
+    char** check_argv = nullptr;
+    fsi::MpiSession check_mpi(check_argc, check_argv);
+    SolidModel model(params, MPI_COMM_SELF);  // geometry and stable-limit checks, as standalone
+    fsi::config::check_phase_settings(scene, args.name.empty() ? "solid" : args.name, check_phase_setting);
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
   }

@@ -38,8 +38,10 @@ class AdvanceRules {
 
 // Serves the coupler's commands until Stop (collective over link.comm()). Returns the exit
 // status (exit_status.hpp); after an error the coupler got the Error reply. Throws PeerFailure
-// when the coupler died (run_participant turns that into the dead-peer exit).
-int serve(Participant& link, CoupledSolver& solver, const std::string& name);
+// when the coupler died (run_participant turns that into the dead-peer exit). After an error,
+// *error (when given) holds the message the coupler got.
+int serve(Participant& link, CoupledSolver& solver, const std::string& name,
+          std::string* error = nullptr);
 
 struct ParticipantSpec {
   std::string name;  // participant name (its section in the scene)
@@ -49,8 +51,9 @@ struct ParticipantSpec {
 using SolverFactory = std::function<std::unique_ptr<CoupledSolver>(Participant& link)>;
 
 // The coupled program after validation: MPI session, join the run (join_run.hpp), build the
-// solver on the participant's ranks, serve. A dead coupler ends the process through
-// exit_without_finalize with the dead-peer status.
+// solver on the participant's ranks, serve. A failed command's message is printed before MPI
+// shuts down; a dead coupler, or a UserError while joining or building the solver, ends the
+// process through exit_without_finalize (dead-peer or user-error status).
 int run_participant(const ProgramArgs& args, const config::Scene& scene, const ParticipantSpec& spec,
                     const SolverFactory& make_solver);
 
