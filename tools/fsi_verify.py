@@ -19,13 +19,18 @@ def stem(scene_path):
     return os.path.splitext(os.path.basename(scene_path))[0]
 
 
+# Scenes whose case is checked by a program of another name (one program, several scenes).
+SOLID_PROGRAMS = {"qs_block": "qs_equilibrium", "qs_cantilever": "qs_equilibrium"}
+
+
 def solid_program(scene_path, doc, bindir):
     """(program path, ranks) for a solid [verify] scene, or None for any other scene."""
     if "verify" not in doc:
         return None
     name = stem(scene_path)
     case = name[len("solid_"):] if name.startswith("solid_") else None
-    exe = os.path.join(bindir, f"verify_solid_{case}") if case else None
+    program = SOLID_PROGRAMS.get(case, case)
+    exe = os.path.join(bindir, f"verify_solid_{program}") if case else None
     if not exe or not os.path.isfile(exe):
         raise LookupError(f"'{scene_path}' has a [verify] section but no verification program "
                           f"(expected bin/verify_solid_<case> for a scene named solid_<case>.toml)")

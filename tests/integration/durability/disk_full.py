@@ -84,7 +84,8 @@ try:
         pass
     out = os.path.join(mnt, "run")
     rc, text, _, _ = launch(r, osc, out, [])
-    line = reason_line(text, "fsi run: cannot write " + os.path.join(out, "scene.toml"))
+    # the first file the launcher writes there (its run-directory mark, then scene.toml)
+    line = reason_line(text, "fsi run: cannot write " + out + os.sep)
     print(f"(a) exit {rc}: {line}")
     rep.check("a_exit_code_nonzero", float(rc != 0), 1.0, 0, "equal")
     rep.check("a_one_line_reason", float(bool(line)), 1.0, 0, "equal")

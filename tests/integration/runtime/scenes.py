@@ -38,6 +38,17 @@ SCENES = {
     V + "solid_fracture_energy.toml": ([], [], True),
     V + "solid_notch.toml": ([], [], True),
     V + "solid_decomposition.toml": ([], [], True),
+    V + "solid_qs_block.toml": ([], [], True),
+    V + "solid_qs_cantilever.toml": ([], [], True),
+    V + "solid_qs_beam.toml": ([], [], True),
+    V + "solid_qs_fragments.toml": ([], [], True),
+    V + "solid_qs_notch.toml": ([], [], True),
+    "configs/cavity.toml": ([], [], False),
+    # the fluid_ibm_verify harness's scene: alone it is the empty periodic box
+    V + "fluid_ibm_sphere_array.toml": (["fluid.steps=5"], [], False),
+    # two-way FSI: both in full (about 5 s each); their momentum and slip checks
+    V + "coupled_sphere_array.toml": ([], [], True),
+    V + "coupled_oscillating_sphere.toml": (["run.end_time=0.5"], [], True),
 }
 shipped = sorted(os.path.relpath(p, a.root) for p in glob.glob(os.path.join(a.root, "configs", "**", "*.toml"),
                                                                 recursive=True))

@@ -105,7 +105,7 @@ no_dir("metric_unknown_coupler", out)
 
 # schedule settings a participant does not know: refused by its --check, at the entry's line
 block_text = open(r.scene("configs/verification/coupled_startup_free_block.toml")).read()
-for who, needle in (("solid", "fsi-solid knows the phase setting"), ("fluid", "fsi-fluid has no phase setting")):
+for who, needle in (("solid", "fsi-solid knows the phase setting"), ("fluid", "fsi-fluid knows the phase setting")):
     scene = write(f"phase_{who}", block_text + f'\n[[schedule]]\nstart = 0.0\nsettings = ["{who}.bogus=1"]\n')
     line = len(block_text.splitlines()) + 4  # the settings line
     out, _ = refused(f"phase_setting_{who}", scene, [needle, f"{scene}:{line}"])

@@ -7,7 +7,7 @@
 // (any rank count) and recomputes the forces from the restored state, which reproduces the
 // forces of the uninterrupted run bit for bit: the same positions and bond weights give the
 // same sums, and no bond can break again.
-// The header (format FSISOL2) records the spacing and horizon factor; reading checks the file's
+// The header (format FSISOL3) records the spacing and horizon factor; reading checks the file's
 // exact size, the format, the geometry (naming solid.spacing / solid.horizon_factor when they
 // changed) and that every value is finite, and throws UserError naming the file otherwise.
 // Writing is collective in its errors too: a failure on rank 0 (a full disk) throws on all.
