@@ -2,6 +2,7 @@
 // writers that report a full device (/dev/full) naming the file and leave no temporary, and
 // checkpoint manifests that catch truncation, appended bytes and flipped bytes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,8 +23,11 @@ std::string sha(const std::string& s) {
   h.update(s);
   return h.hex_digest();
 }
+// One folder per test and process: ctest runs the discovered cases of this file in parallel.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fsi_durable_" + name);
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info ? std::string(info->test_suite_name()) + "_" + info->name() : "none";
+  const fs::path d = fs::temp_directory_path() / ("fsi_durable_" + name + "_" + test + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
