@@ -119,12 +119,12 @@ def make_run_dir(out, args, resolved):
         os.makedirs(out)
     except OSError as e:
         die(f"cannot create the output directory '{out}': {e.strerror}")
-    target = os.path.join(out, fsi_checks.RUN_MARK)
+    target = os.path.join(out, "scene.toml")
     try:
+        shutil.copy(resolved, target)
+        target = os.path.join(out, fsi_checks.RUN_MARK)
         with open(target, "w") as f:
             f.write("a run directory of ./fsi run (./fsi run --force may replace it)\n")
-        target = os.path.join(out, "scene.toml")
-        shutil.copy(resolved, target)
     except OSError as e:
         shutil.rmtree(out, ignore_errors=True)  # nothing half-made stays behind
         die(f"cannot write {target}: {e.strerror or e}")

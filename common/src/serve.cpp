@@ -78,9 +78,12 @@ void AdvanceRules::run(const AdvanceCommand& a, std::size_t received, DoneReport
 
 int serve(Participant& link, CoupledSolver& solver, const std::string& name, std::string* error) {
   AdvanceRules rules(solver, name);
-  const auto failed = [&](const std::string& message, ErrorKind kind, ExitStatus status) {
+  const auto failed = [&](const std::string& message, ErrorKind kind, ExitStatus status, CommandKind command) {
     link.error(message, kind);
     if (error) *error = message;
+    // a failed Checkpoint/Restore: the coupler gives up without stopping the others, so MPI_Finalize
+    // would wait for them; the caller ends the process (run_participant: exit_without_finalize)
+    if (command != CommandKind::Advance) throw ServeAbort(message, status);
     return exit_code(status);
   };
   for (;;) {
@@ -120,11 +123,11 @@ int serve(Participant& link, CoupledSolver& solver, const std::string& name, std
     } catch (const PeerFailure&) {
       throw;
     } catch (const BlowUpError& e) {
-      return failed(name + ": " + e.what(), ErrorKind::BlowUp, ExitStatus::BlowUp);
+      return failed(name + ": " + e.what(), ErrorKind::BlowUp, ExitStatus::BlowUp, c.kind);
     } catch (const UserError& e) {
-      return failed(name + ": " + e.what(), ErrorKind::User, ExitStatus::UserError);
+      return failed(name + ": " + e.what(), ErrorKind::User, ExitStatus::UserError, c.kind);
     } catch (const std::exception& e) {
-      return failed(name + ": internal error: " + e.what(), ErrorKind::Internal, ExitStatus::Internal);
+      return failed(name + ": internal error: " + e.what(), ErrorKind::Internal, ExitStatus::Internal, c.kind);
     }
   }
 }
@@ -149,6 +152,8 @@ int run_participant(const ProgramArgs& args, const config::Scene& scene, const P
   } catch (const PeerFailure& e) {
     exit_without_finalize(args.program + " " + spec.name + ": peer failure: " + e.what(),
                           exit_code(ExitStatus::DeadPeer));
+  } catch (const ServeAbort& e) {
+    exit_without_finalize(args.program + ": error: " + e.what(), exit_code(e.status));
   } catch (const UserError& e) {
     exit_without_finalize(args.program + ": error: " + e.what(), exit_code(ExitStatus::UserError));
   }

@@ -4,11 +4,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "fsi/config.hpp"
 #include "fsi/coupled_solver.hpp"
+#include "fsi/exit_status.hpp"
 #include "fsi/participant.hpp"
 #include "fsi/program_args.hpp"
 
@@ -40,8 +42,15 @@ class AdvanceRules {
 // status (exit_status.hpp); after an error the coupler got the Error reply. Throws PeerFailure
 // when the coupler died (run_participant turns that into the dead-peer exit). After an error,
 // *error (when given) holds the message the coupler got.
+// A failed Checkpoint or Restore throws ServeAbort after the Error reply instead: the coupler
+// then ends without stopping the other programs, so the process must not wait in MPI_Finalize.
 int serve(Participant& link, CoupledSolver& solver, const std::string& name,
           std::string* error = nullptr);
+
+struct ServeAbort : std::runtime_error {
+  ServeAbort(const std::string& message, ExitStatus s) : std::runtime_error(message), status(s) {}
+  ExitStatus status;
+};
 
 struct ParticipantSpec {
   std::string name;  // participant name (its section in the scene)

@@ -21,6 +21,7 @@ V = "configs/verification/"
 # every shortened verification scene still passes its checks
 SCENES = {
     "configs/demo.toml": (["run.end_time=0.2"], [], True),
+    "configs/cavity.toml": (["fluid.steps=5"], [], False),
     V + "oscillator.toml": (["run.end_time=1.0"], [], True),
     V + "oscillator_stiff.toml": (["run.end_time=0.5"], [], True),
     V + "coupled_poiseuille_block.toml": (["run.end_time=0.1"], [], True),
