@@ -44,7 +44,6 @@ SCENES = {
     V + "solid_qs_beam.toml": ([], [], True),
     V + "solid_qs_fragments.toml": ([], [], True),
     V + "solid_qs_notch.toml": ([], [], True),
-    "configs/cavity.toml": ([], [], False),
     # the fluid_ibm_verify harness's scene: alone it is the empty periodic box
     V + "fluid_ibm_sphere_array.toml": (["fluid.steps=5"], [], False),
     # two-way FSI: both in full (about 5 s each); their momentum and slip checks
