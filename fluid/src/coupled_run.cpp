@@ -186,6 +186,17 @@ int coupled_main(const fsi::ProgramArgs& args) {
   const ChannelPlanes planes = read_channel_planes(scene, config.length);
   if (args.check) {
     fsi::config::check_phase_settings(scene, args.name.empty() ? "fluid" : args.name, check_phase_setting);
+    if (config.dt > 0.0 && !config.allow_unstable_dt) {
+      // A fixed fluid.dt against the stable limits of the initial field, as a standalone run
+      // checks it (FluidDriver::prepare), before the launcher creates the output directory.
+      int check_argc = 0;
+      char** check_argv = nullptr;
+      fsi::MpiSession check_mpi(check_argc, check_argv);
+      RunConfig one_rank = config;
+      one_rank.decomposition = {0, 0};
+      FluidDriver probe(one_rank, MPI_COMM_SELF, {});
+      probe.prepare();
+    }
     if (!args.resolved_file.empty()) fsi::write_file_atomic(args.resolved_file, scene.to_toml());
     return 0;
   }

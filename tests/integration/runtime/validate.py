@@ -146,4 +146,11 @@ rc, text = launch(osc, src, short)
 rep.check("force_replaces_run_dir", rc, 0, 0, "equal")
 rc, text = launch(osc, src, short, force=False)
 rep.check("existing_refused_without_force", 1.0 if rc != 0 and "--force" in text else 0.0, 1.0, 0, "equal")
+# a coupled fluid's fixed time step above its stable limit (viscous: 0.1375 Δ²/ν = 5.4e-4 s for
+# the sphere-array scene's explicit diffusion) is refused before the run, as a standalone run does
+sphere = os.path.join(a.root, "configs", "verification", "coupled_sphere_array.toml")
+out, _ = refused("coupled_fluid_dt", sphere, ["fsi-fluid", "fluid.dt = 0.005 s exceeds the"],
+                 ['fluid.diffusion="explicit"'])
+no_dir("coupled_fluid_dt", out)
+
 rep.finish()
