@@ -105,7 +105,8 @@ void CoupledInterface::end_window(const AdvanceCommand& a, InterfaceData& out) {
   for (std::size_t h = 0; h < n; ++h) owned += sampler_.owns(markers_.position[h]) ? 1 : 0;
   out.resize(owned);
   out.time = a.t1;
-  const std::span<const Vec3> ibm_force = ibm_ ? ibm_->marker_forces() : std::span<const Vec3>{};
+  // diagnostics() already summed the marker forces; only ibm_traction needs them again.
+  const std::span<const Vec3> ibm_force = ii >= 0 ? ibm_->marker_forces() : std::span<const Vec3>{};
   std::array<double, 3> force{};
   std::size_t k = 0;
   for (std::size_t h = 0; h < n; ++h) {

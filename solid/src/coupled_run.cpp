@@ -113,27 +113,18 @@ class CoupledSolid final : public fsi::CoupledSolver {
     if (frozen_) {  // not stepped: at rest where it is, the window's loads recorded only
       m_.time = a.t1;
       for (auto* v : {&m_.vx, &m_.vy, &m_.vz}) std::fill(v->begin(), v->end(), 0.0);
-      for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
-      fill_markers(a);
-      return;
-    }
-    if (m_.params.quasi_static) {  // one equilibrium solve per window (or none when skipped)
+    } else if (m_.params.quasi_static) {  // one equilibrium solve per window (or none when skipped)
       substeps_total_ += solver_.advance(a.t1);
-      for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
-      const std::uint64_t epoch = solver_.markers().epoch;
-      if (epoch != loads_epoch_) std::fill(traction_.begin(), traction_.end(), 0.0);
-      traction_.resize(3 * solver_.markers().size());
-      fill_markers(a);
-      return;
+    } else {
+      m_.dt = w.limit;  // the integrator takes w.substeps equal steps to t1 with this limit
+      const long steps = solver_.advance(a.t1);
+      m_.dt = dt_own_;
+      if (a.t1 > a.t0 && steps != w.substeps)
+        throw std::logic_error("fsi-solid took " + std::to_string(steps) + " substeps, the window rule " +
+                               std::to_string(w.substeps));
+      substeps_total_ += steps;
     }
-    m_.dt = w.limit;  // the integrator takes w.substeps equal steps to t1 with this limit
-    const long steps = solver_.advance(a.t1);
     for (int c = 0; c < 3; ++c) impulse_[std::size_t(c)] += force_[std::size_t(c)] * (a.t1 - a.t0);
-    m_.dt = dt_own_;
-    if (a.t1 > a.t0 && steps != w.substeps)
-      throw std::logic_error("fsi-solid took " + std::to_string(steps) + " substeps, the window rule " +
-                             std::to_string(w.substeps));
-    substeps_total_ += steps;
     // A rebuilt marker set (bonds broke) no longer matches the tractions stored per marker.
     const std::uint64_t epoch = solver_.markers().epoch;
     if (epoch != loads_epoch_) std::fill(traction_.begin(), traction_.end(), 0.0);
