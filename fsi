@@ -72,11 +72,9 @@ cmd_run() {
 cmd_demo() {
   ensure_built
   local out="$ROOT/out/demo"
-  /usr/bin/python3 "$ROOT/tools/fsi_run.py" --bin "$BUILD/bin" "$ROOT/configs/demo.toml" --out "$out" --force
-  /usr/bin/python3 "$ROOT/tools/oscillator_trajectory.py" "$out"
-  /usr/bin/python3 "$ROOT/tools/plot_oscillator.py" "$out/trajectory.csv" -o "$out/oscillator.png" \
-    --title "poroFSI demo: partitioned oscillator, serial-implicit + IQN-ILS"
-  echo "demo: plot written to $out/oscillator.png"
+  /usr/bin/python3 "$ROOT/tools/fsi_run.py" --bin "$BUILD/bin" "$ROOT/configs/porous_channel.toml" --out "$out" --force
+  /usr/bin/python3 "$ROOT/tools/porous_plots.py" "$out"
+  echo "demo: plots written to $out (porosity_permeability.png, stress_pdf.png, midplane.png)"
 }
 
 cmd_test() {

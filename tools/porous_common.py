@@ -102,6 +102,9 @@ def read_particles(path, fields=("position", "displacement", "damage", "max_prin
 
     with h5py.File(path, "r") as f:
         out = {k: np.array(f["particles/" + k]) for k in fields if "particles/" + k in f}
+        if "particles/removed" in f:  # eroded material (solid.particles_removed) is not the medium
+            alive = np.array(f["particles/removed"]) == 0
+            out = {k: v[alive] for k, v in out.items()}
         out["time"] = float(f.attrs["time"]) if "time" in f.attrs else float("nan")
     return out
 

@@ -10,8 +10,8 @@ snapshots (tools/porous_common.py) and writes into OUT:
   stress_pdf.png             PDF and CDF of σ/(ρ_f U_b²) (largest principal stress) of the first
                              particle snapshot (the calibration's, before fracture) and the last
                              (after), σ_f marked at each CDF level;
-  midplane.png               |u| on the fluid's mid z-plane and the particles' damage in the
-                             slab |z − Lz/2| < Δ_s/2 (last snapshots);
+  midplane.png               |u| on the fluid's mid z-plane and the particles' damage projected
+                             along z, most damaged on top (last snapshots; removed particles left out);
   porous_summary.json        the numbers behind them (k at the first window, k_KC, σ_f, ...).
 A missing input skips its plot (and says so); nothing is made up.
 """
@@ -45,6 +45,17 @@ def save(fig, path):
     os.replace(tmp, path)
 
 
+def phase_starts(out):
+    """Start times of the phases after the first (the coupler's history.csv phase column)."""
+    hist = os.path.join(out, "history.csv")
+    if not os.path.exists(hist):
+        return []
+    h = pc.read_csv_columns(hist)
+    if "phase" not in h or not h["phase"].size:
+        return []
+    return [float(x) for x in h["t0"][1:][np.diff(h["phase"]) != 0]]
+
+
 def history_plot(out, fluid, solid, t0, diameter, summary):
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     phi0 = None
@@ -71,26 +82,76 @@ def history_plot(out, fluid, solid, t0, diameter, summary):
             summary["kozeny_carman_first"] = float(kc[0] * diameter**2)
             if k.size:
                 summary["permeability_over_kozeny_carman_first"] = float(k[0] / (kc[0] * diameter**2))
+            # The sanity check before fracture: the developed rigid-phase flow (its last window)
+            # against Kozeny–Carman of the same porosity.
+            starts = phase_starts(out)
+            t_rigid = starts[0] if starts else float(tk[-1]) if k.size else 0.0
+            rk = tk <= t_rigid + 1e-12
+            if rk.any():
+                i = int(np.argmin(np.abs(solid["t"] - tk[rk][-1])))
+                k_r, kc_r = float(k[rk][-1]), float(kc[i] * diameter**2)
+                summary["permeability_rigid"] = k_r
+                summary["kozeny_carman_rigid"] = kc_r
+                summary["permeability_over_kozeny_carman_rigid"] = k_r / kc_r
+                ax2.plot([tk[rk][-1] / t0], [k_r / diameter**2], "o", color="C1",
+                         label=f"end of the first phase: k/k_KC = {k_r / kc_r:.2f}")
         ax2.legend()
     if kd2.size and np.all(kd2 > 0):
         ax2.set_yscale("log")  # Darcy k and k_KC may differ by decades
-    hist = os.path.join(out, "history.csv")
-    if os.path.exists(hist):  # phase starts (the coupler's phase column)
-        h = pc.read_csv_columns(hist)
-        if "phase" in h and h["phase"].size:
-            starts = h["t0"][1:][np.diff(h["phase"]) != 0]
-            summary["phase_starts"] = [float(x) for x in starts]
-            for x in starts:
-                for ax in (ax1, ax2):
-                    ax.axvline(x / t0, color="0.5", ls=":", lw=1)
+    starts = phase_starts(out)
+    if starts:
+        summary["phase_starts"] = starts
+        for x in starts:
+            for ax in (ax1, ax2):
+                ax.axvline(x / t0, color="0.5", ls=":", lw=1)
     ax2.set_ylabel("k / D²" if diameter > 0 else "k (m²)")
     ax2.set_xlabel("t / t0  (t0 = h/U_b)")
     ax2.grid(alpha=0.3)
     save(fig, os.path.join(out, "porosity_permeability.png"))
 
 
+def phase_costs(out, scene, summary):
+    """Wall time per window in each phase and the participants' compute shares (history.csv;
+    the coupler's first participant is coupling.first, else the one with role fluid)."""
+    parts = scene.get("participant", [])
+    first = scene.get("coupling", {}).get("first", "") or next(
+        (p["name"] for p in parts if p.get("role") == "fluid"), "first")
+    second = next((p["name"] for p in parts if p["name"] != first), "second")
+    hist = os.path.join(out, "history.csv")
+    if not os.path.exists(hist):
+        return
+    h = pc.read_csv_columns(hist)
+    if "phase" not in h or "wall_s" not in h:
+        return
+    costs = {}
+    for ph in sorted(set(int(v) for v in h["phase"])):
+        sel = h["phase"] == ph
+        wall = float(h["wall_s"][sel].sum())
+        entry = {"windows": int(sel.sum()), "wall_s_per_window": wall / max(1, int(sel.sum()))}
+        for key, name in (("compute_s_first", first), ("compute_s_second", second)):
+            if key in h:
+                entry[f"{name}_share"] = float(h[key][sel].sum()) / wall if wall > 0 else float("nan")
+        costs[str(ph)] = entry
+        print(f"porous_plots: phase {ph}: {entry['windows']} windows, {entry['wall_s_per_window']:.3g} s per window"
+              + "".join(f", {n} {entry[n + '_share'] * 100:.0f}%" for n in (first, second) if n + "_share" in entry))
+    summary["phase_costs"] = costs
+
+
+def snapshot_before(snaps, t):
+    """The last snapshot written at or before t (the first if none)."""
+    best = snaps[0]
+    for s in snaps:
+        if pc.read_particles(s, ())["time"] <= t + 1e-12:
+            best = s
+    return best
+
+
 def stress_plot(out, snaps, sigma_scale, levels, summary):
-    sets = [("before fracture", snaps[0])] if len(snaps) == 1 else [("before fracture", snaps[0]), ("after", snaps[-1])]
+    # Before fracture: the last snapshot at or before the last phase start (the calibration's own
+    # snapshot when the fracture phase calibrates s0), after: the last one.
+    starts = phase_starts(out)
+    first = snapshot_before(snaps, starts[-1]) if starts else snaps[0]
+    sets = [("before fracture", first)] if first == snaps[-1] else [("before fracture", first), ("after", snaps[-1])]
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
     summary["stress"] = {}
     x_lo = np.inf
@@ -136,21 +197,19 @@ def midplane_plot(out, fluid_file, particle_file, scene):
         axes[row, 0].set_title(f"fluid |u|, mid z-plane, t = {f['time']:.3g} s")
         row += 1
     if particle_file:
+        # Damage is where the cracks are, seldom in one slab: every particle projected along z,
+        # the most damaged drawn last (on top).
         p = pc.read_particles(particle_file, ("position", "damage"))
-        x = p["position"]
-        spacing = float(scene.get("solid", {}).get("spacing", 0.0)) or (np.ptp(x[:, 2]) / 10 + 1e-30)
-        zc = 0.5 * length[2] if "fluid" in scene else 0.5 * (x[:, 2].min() + x[:, 2].max())
-        sel = np.abs(x[:, 2] - zc) < 0.5 * spacing + 1e-12
-        if not sel.any():  # mid-plane between lattice layers: the nearest layer
-            zl = x[np.argmin(np.abs(x[:, 2] - zc)), 2]
-            sel = np.abs(x[:, 2] - zl) < 0.25 * spacing
-        sc = axes[row, 0].scatter(x[sel, 0], x[sel, 1], c=p["damage"][sel], s=6, vmin=0, vmax=1, cmap="inferno")
+        x, d = p["position"], p["damage"]
+        order = np.argsort(d, kind="stable")
+        sc = axes[row, 0].scatter(x[order, 0], x[order, 1], c=d[order], s=4, vmin=0, vmax=max(0.05, float(d.max())),
+                                  cmap="inferno")
         fig.colorbar(sc, ax=axes[row, 0], label="damage")
         axes[row, 0].set_aspect("equal")
         if "fluid" in scene:  # the channel's frame, as the fluid panel
             axes[row, 0].set_xlim(0.0, length[0])
             axes[row, 0].set_ylim(0.0, length[1])
-        axes[row, 0].set_title(f"particle damage, mid z-slab, t = {p['time']:.3g} s")
+        axes[row, 0].set_title(f"particle damage projected along z (most damaged on top), t = {p['time']:.3g} s")
     fig.tight_layout()
     save(fig, os.path.join(out, "midplane.png"))
 
@@ -185,6 +244,7 @@ def main(argv=None):
     if snaps or fsnaps:
         midplane_plot(a.out, fsnaps[-1] if fsnaps else None, snaps[-1] if snaps else None, scene)
         made.append("midplane.png")
+    phase_costs(a.out, scene, summary)
     summary["plots"] = made
     write_json_atomic(os.path.join(a.out, "porous_summary.json"), summary)
     print("porous_plots: wrote " + ", ".join(made + ["porous_summary.json"]) + f" in {a.out}")

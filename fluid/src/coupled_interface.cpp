@@ -18,8 +18,12 @@ namespace fsi::fluid {
 InterfaceSettings read_interface_settings(const fsi::config::Table& t) {
   InterfaceSettings s;
   s.immersed_boundary = t.boolean("immersed_boundary");
-  s.traction = t.string("traction") == "sample" ? InterfaceSettings::Traction::Sample
-                                                : InterfaceSettings::Traction::Probe;
+  const std::string traction = t.string("traction");
+  s.traction = traction == "sample" ? InterfaceSettings::Traction::Sample
+               : traction == "ibm"  ? InterfaceSettings::Traction::Ibm
+                                    : InterfaceSettings::Traction::Probe;
+  if (s.traction == InterfaceSettings::Traction::Ibm && !s.immersed_boundary)
+    t.fail("traction", "\"ibm\" needs fluid.interface.immersed_boundary = true");
   s.frozen_markers = t.boolean("frozen_markers");
   return s;
 }
@@ -86,6 +90,10 @@ void CoupledInterface::end_window(const AdvanceCommand& a, InterfaceData& out) {
   if (probe_) {
     probe_->probe(driver_.state(), markers_);
     std::copy(probe_->tractions().begin(), probe_->tractions().end(), traction_.begin());
+  } else if (settings_.traction == InterfaceSettings::Traction::Ibm) {
+    const std::span<const Vec3> f = ibm_->marker_forces();
+    for (std::size_t h = 0; h < n; ++h)
+      for (int c = 0; c < 3; ++c) traction_[h][c] = f[h][c] / markers_.area[h];
   } else {
     for (std::size_t h = 0; h < n; ++h) traction_[h] = sampler_.traction(driver_.state(), markers_.position[h], markers_.normal[h]);
   }

@@ -98,8 +98,11 @@ const fsi::config::Schema& fluid_schema() {
             "Force the flow with the markers (two-way coupling); false: the markers only sample the "
             "flow (one-way)."},
            {"traction", Type::String, "\"probe\"", "",
-            "Traction per marker: the normal probe (fluid.ibm.probe_length), or sampled at the marker "
-            "by trilinear interpolation (one-way checks).", {}, {}, {"probe", "sample"}},
+            "Traction per marker: the normal probe (fluid.ibm.probe_length); ibm: the marker's "
+            "immersed-boundary force over its area, window-averaged (momentum-consistent: the body "
+            "feels what the forcing took from the flow; for media whose pores are a few cells wide, "
+            "where a probe reaches into the next grain); or sampled at the marker by trilinear "
+            "interpolation (one-way checks).", {}, {}, {"probe", "ibm", "sample"}},
            {"frozen_markers", Type::Bool, "false", "",
             "Keep the first window's markers, at rest (a rigid phase; also a schedule-phase setting)."},
        }},

@@ -51,6 +51,8 @@ void build_contact_list(SolidModel& m) {
   c.distance.clear();
   std::vector<std::pair<std::int64_t, std::int32_t>> found;
   for (std::size_t i = 0; i < no; ++i) {
+    c.row[i + 1] = std::int64_t(c.nbr.size());
+    if (m.motion[i] == Motion::Eroded) continue;  // removed material touches nothing
     long q[3];
     cell_of(m.x[i], m.y[i], m.z[i], q);
     found.clear();
@@ -62,6 +64,8 @@ void build_contact_list(SolidModel& m) {
           for (std::int32_t j = c.cell_head[std::size_t((cc * nc[1] + b) * nc[0] + a)]; j >= 0;
                j = c.cell_next[std::size_t(j)]) {
             if (std::size_t(j) == i) continue;
+            // Own eroded neighbours are skipped (a ghost's erosion is not known here).
+            if (std::size_t(j) < no && m.motion[std::size_t(j)] == Motion::Eroded) continue;
             const double ddx = m.x[std::size_t(j)] - m.x[i], ddy = m.y[std::size_t(j)] - m.y[i],
                          ddz = m.z[std::size_t(j)] - m.z[i];
             if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) found.emplace_back(m.gid[std::size_t(j)], j);

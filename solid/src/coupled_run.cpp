@@ -25,6 +25,7 @@
 #include "fsi/program_args.hpp"
 #include "fsi/solid/calibration.hpp"
 #include "fsi/solid/checkpoint.hpp"
+#include "fsi/solid/fragments.hpp"
 #include "fsi/solid/integrator.hpp"
 #include "fsi/solid/markers.hpp"
 #include "fsi/solid/medium_diagnostics.hpp"
@@ -69,8 +70,16 @@ class CoupledSolid final : public fsi::CoupledSolver {
         name_(std::move(name)),
         out_(std::move(out)),
         dt_own_(m_.dt),
-        box_(box) {
+        box_(box),
+        alive_(std::size_t(m_.n_own), 1) {
     MPI_Comm_rank(comm_, &rank_);
+    int anchors = 0, any = 0;
+    for (auto mo : m_.motion) anchors |= mo == Motion::Clamped || mo == Motion::Prescribed;
+    MPI_Allreduce(&anchors, &any, 1, MPI_INT, MPI_MAX, comm_);
+    anchored_ = any != 0;
+    // A held body's clusters not connected to its anchors (loose spheres of a generated porous
+    // medium) are removed at the start; quasi-static mode does this itself.
+    if (anchored_ && !m_.params.quasi_static) erode_fragments(m_, label_);
     log_.emplace(out_ / "window_metrics.csv", rank_ == 0);
     MPI_Comm_size(comm_, &size_);
     solver_.markers();
@@ -117,8 +126,12 @@ class CoupledSolid final : public fsi::CoupledSolver {
       substeps_total_ += solver_.advance(a.t1);
     } else {
       m_.dt = w.limit;  // the integrator takes w.substeps equal steps to t1 with this limit
+      const std::int64_t broken_before = anchored_ ? m_.global_broken_bonds() : 0;
       const long steps = solver_.advance(a.t1);
       m_.dt = dt_own_;
+      // Fragments that bonds breaking cut free from the clamp are removed (eroded: counted,
+      // no markers, not stepped) at the end of the window they detach in.
+      if (anchored_ && m_.global_broken_bonds() != broken_before) erode_fragments(m_, label_);
       if (a.t1 > a.t0 && steps != w.substeps)
         throw std::logic_error("fsi-solid took " + std::to_string(steps) + " substeps, the window rule " +
                                std::to_string(w.substeps));
@@ -154,7 +167,9 @@ class CoupledSolid final : public fsi::CoupledSolver {
     // RUN/checkpoints/<window>/ -> RUN/<name>/window_metrics.csv of the run restarted from
     log_->continue_from(dir.parent_path().parent_path() / name_ / "window_metrics.csv", m_.time);
     solver_.integrator().compute_forces();
-    solver_.markers();
+    // Tractions are not checkpointed: zero until the first window after the restart (a restart
+    // of a finished run writes its interface file with them).
+    traction_.assign(3 * solver_.markers().size(), 0.0);
   }
   void finish(fsi::MetricMap& metrics) override { finish_impl(metrics); }
 
@@ -290,7 +305,13 @@ class CoupledSolid final : public fsi::CoupledSolver {
       metrics["broken_bonds"] = double(m_.global_broken_bonds());
       return;
     }
-    const MediumMetrics mm = medium_metrics(m_, box_);  // no removal yet: every particle alive
+    // Eroded particles (fragments cut free from the clamp, quasi-static) are no longer medium.
+    const auto no = std::size_t(m_.n_own);
+    for (std::size_t i = 0; i < no; ++i) alive_[i] = m_.motion[i] != Motion::Eroded;
+    const MediumMetrics mm = medium_metrics(m_, box_, &alive_);
+    const std::int64_t removed = m_.global_eroded_particles();
+    metrics["particles_removed"] = double(removed);
+    metrics["removed_volume"] = double(removed) * m_.volume;  // m^3
     metrics["porosity"] = mm.porosity;
     metrics["particles_in_box"] = double(mm.particles_in_box);
     metrics["mean_damage"] = mm.mean_damage;
@@ -398,6 +419,9 @@ class CoupledSolid final : public fsi::CoupledSolver {
   bool frozen_ = false;  // phase setting: not stepped
   long substeps_total_ = 0;
   MediumBox box_;                            // the medium's original box (invalid: none)
+  mutable std::vector<std::uint8_t> alive_;  // per own particle: not eroded (medium metrics)
+  bool anchored_ = false;                    // some particle is clamped or prescribed (all ranks)
+  std::vector<double> label_;                // connectivity labels of erode_fragments (scratch)
   std::optional<Calibration> calibration_;   // once calibrate_exceedance ran (or restored)
   std::optional<fsi::WindowMetricsLog> log_;  // OUT/<name>/window_metrics.csv (rank 0)
   std::optional<ParticleOutput> particles_;   // snapshots: at the calibration and at Stop
@@ -422,11 +446,25 @@ int serve(const fsi::ProgramArgs& args) {
   return fsi::run_participant(args, scene, {name, "solid", {"implicit", "checkpoint", "by-id"}},
                               [&](fsi::Participant& link) {
                                 auto solver = std::make_unique<SolidSolver>(params, link.comm());
-                                if (link.rank() == 0)
+                                if (link.rank() == 0) {
                                   std::cout << "fsi-solid: coupled, " << solver->model().lattice.size()
-                                            << " particles, dt = " << solver->dt() << " s" << std::endl;
-                                return std::make_unique<CoupledSolid>(std::move(solver), link.comm(), name,
-                                                                      fs::path(args.out_dir) / name, box);
+                                            << " particles, ";
+                                  if (params.quasi_static)
+                                    std::cout << "quasi-static";
+                                  else
+                                    std::cout << "dt = " << solver->dt() << " s";
+                                  std::cout << std::endl;
+                                }
+                                const SolidModel& model = solver->model();
+                                auto coupled = std::make_unique<CoupledSolid>(std::move(solver), link.comm(), name,
+                                                                              fs::path(args.out_dir) / name, box);
+                                const std::int64_t loose = model.global_eroded_particles();
+                                if (link.rank() == 0 && loose > 0)
+                                  std::cout << "fsi-solid: " << loose
+                                            << " particles not connected to a clamp removed at the start "
+                                               "(loose material; counted in particles_removed)"
+                                            << std::endl;
+                                return coupled;
                               });
 }
 

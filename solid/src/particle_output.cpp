@@ -25,6 +25,8 @@ void ParticleOutput::write() {
   }
   particle_stress(m_, sigma_, smax_);
   std::vector<std::int64_t> ids(m_.gid.begin(), m_.gid.begin() + std::ptrdiff_t(n));
+  removed_.resize(n);  // eroded: removed material (kept in the files at its last place, flagged)
+  for (std::size_t i = 0; i < n; ++i) removed_[i] = m_.motion[i] == Motion::Eroded ? 1 : 0;
   char name[64];
   std::snprintf(name, sizeof(name), "particles_%06d.h5", count_++);
   const PointBlock block = make_point_block(m_.comm, n);
@@ -38,6 +40,7 @@ void ParticleOutput::write() {
   w.write_points("particles/damage", block, own(m_.damage));
   w.write_points("particles/max_principal_stress", block, own(smax_));
   w.write_points("particles/id", block, std::span<const std::int64_t>(ids));
+  w.write_points("particles/removed", block, std::span<const std::int64_t>(removed_));
   update_markers(m_, markers_);
   const PointBlock mblock = make_point_block(m_.comm, markers_.size());
   w.write_points_vec3("markers/position", mblock, markers_.x, markers_.y, markers_.z);
@@ -54,7 +57,8 @@ void ParticleOutput::write() {
                      XdmfAttribute::vector("velocity", "particles/velocity"),
                      XdmfAttribute::scalar("damage", "particles/damage"),
                      XdmfAttribute::scalar("max_principal_stress", "particles/max_principal_stress"),
-                     XdmfAttribute::int_scalar("id", "particles/id")};
+                     XdmfAttribute::int_scalar("id", "particles/id"),
+                     XdmfAttribute::int_scalar("removed", "particles/removed")};
     XdmfPointSet ms;
     ms.name = "markers";
     ms.count = mblock.global;

@@ -29,6 +29,12 @@ QuasiStatic::QuasiStatic(SolidModel& model)
     throw UserError("solid.dynamics = \"quasi-static\" needs a clamp or velocity region ([[solid.region]] type = "
                     "\"clamp\"): a body held nowhere has no unique equilibrium");
   prescribed_moves_ = g[1] != 0;
+  // Clusters the generator left unconnected to the anchors (loose spheres of a porous medium)
+  // have no equilibrium: they are eroded before the first solve, counted like later fragments.
+  const Erosion loose = erode_fragments(m_, label_);
+  stats_.eroded_particles += loose.particles;
+  stats_.eroded_volume += loose.volume;
+  stats_.eroded_at_start = loose.particles;
   compute_forces();
 }
 

@@ -29,7 +29,7 @@ class FluidDriver;
 // [fluid.interface] of a scene.
 struct InterfaceSettings {
   bool immersed_boundary = true;  // force the flow with the markers (two-way); false: sample only
-  enum class Traction { Probe, Sample } traction = Traction::Probe;
+  enum class Traction { Probe, Ibm, Sample } traction = Traction::Probe;
   bool frozen_markers = false;    // keep the markers of the first window (a rigid phase)
 };
 InterfaceSettings read_interface_settings(const fsi::config::Table& t);

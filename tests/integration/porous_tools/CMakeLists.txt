@@ -9,3 +9,9 @@ add_test(NAME integration_porous_coupled_chain
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupled_chain.py --root ${CMAKE_SOURCE_DIR}
           --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/coupled_chain)
 set_tests_properties(integration_porous_coupled_chain PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)
+# The demo scene (configs/porous_channel.toml, two-way) reduced: medium, channel, phases, fracture,
+# removal, restart bitwise in the fracture phase, plots.
+add_test(NAME integration_porous_channel_reduced
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous_channel.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/porous_channel)
+set_tests_properties(integration_porous_channel_reduced PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)

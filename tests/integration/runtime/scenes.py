@@ -20,7 +20,12 @@ V = "configs/verification/"
 # scene: (--set overrides that shorten it, extra launcher flags, whether it writes metrics.json);
 # every shortened verification scene still passes its checks
 SCENES = {
-    "configs/demo.toml": (["run.end_time=0.2"], [], True),
+    # the demo, shortened into its fracture phase on a coarser grid (its own chain test:
+    # tests/integration/porous_tools/porous_channel.py)
+    "configs/porous_channel.toml": (["run.end_time=0.03", "schedule[1].start=0.01", "schedule[2].start=0.02",
+                                     "fluid.grid=[32,16,16]", "solid.spacing=6.25e-3", "fluid.dt=0.01",
+                                     "coupling.window=0.01", "output.fields_every=0", "checkpoint.every=0"], [], False),
+    V + "oscillator_implicit.toml": (["run.end_time=0.2"], [], True),
     "configs/cavity.toml": (["fluid.steps=5"], [], False),
     V + "oscillator.toml": (["run.end_time=1.0"], [], True),
     V + "oscillator_stiff.toml": (["run.end_time=0.5"], [], True),

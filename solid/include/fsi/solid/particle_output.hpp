@@ -3,6 +3,7 @@
 // displacement, velocity, damage, largest principal stress, id; and the surface markers:
 // position, normal, area, particle id) and an XDMF temporal collection (particles.xmf) with a
 // "particles" and a "markers" point set per time for ParaView.
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -25,6 +26,7 @@ class ParticleOutput {
   int count_ = 0;
   std::unique_ptr<XdmfSeries> series_;
   std::vector<double> ux_, uy_, uz_, sigma_, smax_, id_;
+  std::vector<std::int64_t> removed_;  // 1 = eroded (solid.particles_removed)
   SurfaceMarkers markers_;
 };
 

@@ -41,6 +41,7 @@ class QuasiStatic final : public Integrator, private ForceEvaluator {
     std::int64_t broken_last = 0;            // directed bonds broken in the last window
     std::int64_t eroded_particles = 0;       // all ranks, since construction
     double eroded_volume = 0.0;              // m^3
+    std::int64_t eroded_at_start = 0;        // of those, not connected to an anchor at the start
   };
   const Stats& stats() const { return stats_; }
   struct Timers {

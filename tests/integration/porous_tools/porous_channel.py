@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""The demo scene (configs/porous_channel.toml: two-way FSI through a random porous block
+anchored to the channel floor) reduced to a 32 × 16 × 16 grid and 20 windows (rigid 5, elastic 5,
+fracture 10), the whole chain:
+- the generated medium: porosity of the first window = 1 − N_alive Δ_s³ / V_box exactly
+  (N_alive = particles in the box minus the loose ones removed at the start) and within 0.01 of
+  the target (the generator's own tolerance, plus what the loose removal took);
+- the channel: flow rate = U_b h² (the inflow, mass conservation), Δp > 0, k finite and > 0 in
+  the rigid phase; momentum in the rigid phase: the IBM force on the medium equals Δp S within
+  10% (the rest is the channel walls' shear over the planes' span);
+- the phases switch at their start times (history.csv phase column); in the rigid phase the solid
+  is not stepped (no broken bonds, zero displacement);
+- fracture at a low s0 (calibrated at exceedance 0.05): bonds break, the porosity rises, fragments
+  are removed and counted, the calibration is written;
+- a restart from the checkpoint after window 15 (in the fracture phase) ends bit for bit like the
+  uninterrupted run;
+- tools/porous_plots.py makes its plots and the Kozeny–Carman comparison from the run.
+usage: porous_channel.py --root SRC --bin BIN --work DIR"""
+import json
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "tools"))
+from fsi_testlib import Report, Runner, args  # noqa: E402
+import porous_common as pc  # noqa: E402
+
+a = args()
+r = Runner(a.root, a.bin, a.work)
+rep = Report("porous_channel_reduced", os.path.join(a.work, "metrics.json"))
+scene = r.scene("configs/porous_channel.toml")
+ds = 6.25e-3  # m, Δ_s = Δ
+sets = ["fluid.grid=[32,16,16]", f"solid.spacing={ds}", "fluid.dt=0.01", "coupling.window=0.01",
+        "run.end_time=0.2", "schedule[1].start=0.05", "schedule[2].start=0.1",
+        "schedule[2].settings=[\"solid.breaking=true\", \"solid.calibrate_exceedance=0.05\"]",
+        "output.fields_every=10", "checkpoint.every=15", "checkpoint.on_stop=false", "solid.shape[1].min=[0.025,-0.01875,0.0]"]
+rc, text, _, out, secs = r.run(scene, "run", sets)
+if rc != 0:
+    print(text[-3000:])
+rep.check("exit_code", rc, 0, 0, "equal")
+rep.value("run_seconds", secs)
+h = pc.read_csv_columns(os.path.join(out, "history.csv"))
+so = pc.read_window_metrics(os.path.join(out, "solid", "window_metrics.csv"))
+fl = pc.read_window_metrics(os.path.join(out, "fluid", "window_metrics.csv"))
+so, fl = ({k: v[so["t"] > 0] for k, v in so.items()}, {k: v[fl["t"] > 0] for k, v in fl.items()})
+# The medium.
+n = int(re.search(r"fsi-solid: coupled, (\d+) particles", text).group(1))
+m = re.search(r"fsi-solid: (\d+) particles not connected to a clamp removed", text)
+loose = int(m.group(1)) if m else 0
+box = 0.075 * 0.1 * 0.1
+ghost = int(round(0.075 / ds)) * 3 * int(round(0.1 / ds))  # the clamped layer, 3 Δ_s below the floor
+rep.check("porosity_first", float(so["porosity"][0]), 1 - (n - ghost - loose) * ds**3 / box, 1e-12, "abs")
+rep.check("porosity_on_target", float(so["porosity"][0]), 0.65, 0.01 + loose * ds**3 / box, "abs")
+rep.check("removed_at_start_counted", float(so["particles_removed"][0]), loose, 0, "equal")
+# The channel in the rigid phase.
+rigid = h["t1"] <= 0.05 + 1e-12
+rep.check("flow_rate", float(h["fluid.channel_flow_rate"][rigid][-1]), 0.1 * 0.1 * 0.1, 1e-9, "rel")
+k_rigid = h["fluid.permeability"][rigid]
+rep.check("permeability_rigid_positive", int(all(k_rigid > 0) and all(k_rigid == k_rigid)), 1, 0, "equal")
+dp_s = float(h["fluid.channel_pressure_drop"][rigid][-1]) * 0.1 * 0.1
+rep.check("rigid_ibm_force_vs_dp_s", float(h["fluid.ibm_force_x"][rigid][-1]), dp_s, 0.10, "rel")
+rep.value("permeability_rigid_d2", float(h["fluid.permeability_d2"][rigid][-1]))
+# Phases.
+phase = h["phase"]
+rep.check("phases_switch", int(list(phase[h["t1"] <= 0.05 + 1e-12]) == [0] * 5 and
+                               all(phase[(h["t0"] >= 0.05 - 1e-12) & (h["t1"] <= 0.1 + 1e-12)] == 1) and
+                               all(phase[h["t0"] >= 0.1 - 1e-12] == 2)), 1, 0, "equal")
+rep.check("rigid_not_stepped", float(h["solid.broken_bonds"][rigid].max()), 0, 0, "equal")
+# Fracture.
+cal = json.load(open(os.path.join(out, "solid", "calibration.json")))
+rep.check("calibration_exceedance", cal["exceedance"], 0.05, 0, "equal")
+rep.check("bonds_break", float(so["broken_bonds"][-1]), 1, 0, "at_least")
+rep.check("porosity_rises", float(so["porosity"][-1]) - float(so["porosity"][0]), 1e-9, 0, "at_least")
+rep.value("broken_bonds_last", float(so["broken_bonds"][-1]))
+rep.value("porosity_last", float(so["porosity"][-1]))
+rep.value("particles_removed_last", float(so["particles_removed"][-1]))
+# Restart in the fracture phase.
+rc2, text2, _, out2, _ = r.run(scene, "restarted", sets, restart=out)
+if rc2 != 0:
+    print(text2[-3000:])
+rep.check("restart_exit_code", rc2, 0, 0, "equal")
+rep.check("restart_from_window_15", int("(window 15)" in text2), 1, 0, "equal")
+for part in ("fluid", "solid"):
+    with open(os.path.join(out, part, "window_metrics.csv")) as f1, open(os.path.join(out2, part, "window_metrics.csv")) as f2:
+        same = rc2 == 0 and f1.read() == f2.read()
+    rep.check(f"restart_{part}_window_metrics_identical", int(same), 1, 0, "equal")
+# Plots and the Kozeny–Carman comparison.
+p = subprocess.run(["/usr/bin/python3", os.path.join(a.root, "tools", "porous_plots.py"), out], capture_output=True,
+                   text=True)
+if p.returncode != 0:
+    print(p.stdout, p.stderr)
+pngs = [f for f in ("porosity_permeability.png", "stress_pdf.png", "midplane.png") if os.path.exists(os.path.join(out, f))]
+rep.check("plots", len(pngs), 3, 0, "equal")
+summary = json.load(open(os.path.join(out, "porous_summary.json")))
+rep.check("kozeny_carman_reported", int(summary.get("kozeny_carman_rigid", 0) > 0), 1, 0, "equal")
+rep.value("permeability_over_kozeny_carman_rigid", summary.get("permeability_over_kozeny_carman_rigid"))
+sys.exit(rep.finish())
