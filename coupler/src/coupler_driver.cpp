@@ -96,22 +96,35 @@ void copy_history(const fs::path& from, const fs::path& to, std::int64_t next_wi
 class ProgressLine {
  public:
   ProgressLine(double t_end, double interval) : t_end_(t_end), interval_(interval), start_(wall_seconds()) {}
+  // The rate and ETA follow the recent windows (an exponential average over the print
+  // intervals): phases differ in cost (a rigid phase is ~10x cheaper than a fracture phase), so
+  // the run's mean rate would promise too early an end.
   void update(const WindowStats& s, double t_start, bool last) {
     ++windows_;
     iterations_ += s.iterations;
     const double now = wall_seconds();
     if (!last && now - last_print_ < interval_) return;
+    if (last_print_ < -1e299) {  // first print: the run so far
+      mark_wall_ = start_, mark_t_ = t_start, mark_windows_ = 0;
+    }
+    const double dw = now - mark_wall_, dt = std::max(1e-300, s.t1 - mark_t_);
+    const double wall_per_sim = dw / dt, windows_per_s = double(windows_ - mark_windows_) / std::max(dw, 1e-9);
+    recent_wall_per_sim_ = recent_wall_per_sim_ < 0.0 ? wall_per_sim : 0.5 * recent_wall_per_sim_ + 0.5 * wall_per_sim;
+    recent_windows_per_s_ = recent_windows_per_s_ < 0.0 ? windows_per_s : 0.5 * recent_windows_per_s_ + 0.5 * windows_per_s;
     last_print_ = now;
-    const double elapsed = now - start_;
-    const double done = std::max(1e-300, s.t1 - t_start), todo = std::max(0.0, t_end_ - s.t1);
+    mark_wall_ = now, mark_t_ = s.t1, mark_windows_ = windows_;
+    const double todo = std::max(0.0, t_end_ - s.t1);
     std::printf("[coupler] t = %.6g / %.6g s  window %lld  iterations %d (mean %.2f)  %.3g windows/s  ETA %.0f s\n",
                 s.t1, t_end_, static_cast<long long>(s.window), s.iterations, double(iterations_) / windows_,
-                windows_ / std::max(elapsed, 1e-9), elapsed * todo / done);
+                recent_windows_per_s_, recent_wall_per_sim_ * todo);
     std::fflush(stdout);
   }
 
  private:
   double t_end_, interval_, start_, last_print_ = -1e300;
+  double mark_wall_ = 0.0, mark_t_ = 0.0;  // wall time and simulated time at the last print
+  std::int64_t mark_windows_ = 0;
+  double recent_wall_per_sim_ = -1.0, recent_windows_per_s_ = -1.0;  // averages (s per s, 1/s)
   std::int64_t windows_ = 0, iterations_ = 0;
 };
 

@@ -62,7 +62,8 @@ void check_phase_setting(const std::string& key, const std::string& value) {
 
 class CoupledSolid final : public fsi::CoupledSolver {
  public:
-  CoupledSolid(std::unique_ptr<SolidSolver> solver, MPI_Comm comm, std::string name, fs::path out, MediumBox box)
+  CoupledSolid(std::unique_ptr<SolidSolver> solver, MPI_Comm comm, std::string name, fs::path out, MediumBox box,
+               long fields_every)
       : owned_solver_(std::move(solver)),
         solver_(*owned_solver_),
         m_(solver_.model()),
@@ -71,7 +72,8 @@ class CoupledSolid final : public fsi::CoupledSolver {
         out_(std::move(out)),
         dt_own_(m_.dt),
         box_(box),
-        alive_(std::size_t(m_.n_own), 1) {
+        alive_(std::size_t(m_.n_own), 1),
+        fields_every_(fields_every) {
     MPI_Comm_rank(comm_, &rank_);
     int anchors = 0, any = 0;
     for (auto mo : m_.motion) anchors |= mo == Motion::Clamped || mo == Motion::Prescribed;
@@ -117,6 +119,15 @@ class CoupledSolid final : public fsi::CoupledSolver {
 
   void advance(const fsi::Window& w) override {
     const fsi::AdvanceCommand& a = w.command;
+    // output.fields_every: a particle snapshot of the accepted state after every N windows
+    // (written when the next window starts, so implicit iterations never write one).
+    if (fields_every_ > 0 && a.iteration == 0 && a.window > 0 && a.window % std::uint64_t(fields_every_) == 0 &&
+        a.window != snapshot_window_) {
+      snapshot_window_ = a.window;
+      if (rank_ == 0) fs::create_directories(out_);
+      MPI_Barrier(m_.comm);
+      particle_output().write();
+    }
     m_.time = a.t0;
     apply_loads(w.received);
     if (frozen_) {  // not stepped: at rest where it is, the window's loads recorded only
@@ -420,6 +431,8 @@ class CoupledSolid final : public fsi::CoupledSolver {
   long substeps_total_ = 0;
   MediumBox box_;                            // the medium's original box (invalid: none)
   mutable std::vector<std::uint8_t> alive_;  // per own particle: not eroded (medium metrics)
+  long fields_every_ = 0;                    // windows between particle snapshots (0 = end only)
+  std::uint64_t snapshot_window_ = ~0ull;    // window whose start wrote the last snapshot
   bool anchored_ = false;                    // some particle is clamped or prescribed (all ranks)
   std::vector<double> label_;                // connectivity labels of erode_fragments (scratch)
   std::optional<Calibration> calibration_;   // once calibrate_exceedance ran (or restored)
@@ -456,8 +469,9 @@ int serve(const fsi::ProgramArgs& args) {
                                   std::cout << std::endl;
                                 }
                                 const SolidModel& model = solver->model();
-                                auto coupled = std::make_unique<CoupledSolid>(std::move(solver), link.comm(), name,
-                                                                              fs::path(args.out_dir) / name, box);
+                                auto coupled = std::make_unique<CoupledSolid>(
+                                    std::move(solver), link.comm(), name, fs::path(args.out_dir) / name, box,
+                                    long(scene.table("output").integer("fields_every")));
                                 const std::int64_t loose = model.global_eroded_particles();
                                 if (link.rank() == 0 && loose > 0)
                                   std::cout << "fsi-solid: " << loose

@@ -1,12 +1,23 @@
 #include "fsi/solid/particle_output.hpp"
 
+#include <array>
 #include <cstdio>
+#include <string>
 
 #include "fsi/h5_writer.hpp"
 #include "fsi/solid/diagnostics.hpp"
 #include "fsi/solid/model.hpp"
 
 namespace fsi::solid {
+
+namespace {
+struct StressPart {
+  const char* name;
+  std::size_t row, col;
+};
+constexpr std::array<StressPart, 6> kStressParts{
+    {{"xx", 0, 0}, {"yy", 1, 1}, {"zz", 2, 2}, {"xy", 0, 1}, {"xz", 0, 2}, {"yz", 1, 2}}};
+}  // namespace
 
 ParticleOutput::ParticleOutput(SolidModel& m, std::filesystem::path dir) : m_(m), dir_(std::move(dir)) {
   if (m_.rank == 0) series_ = std::make_unique<XdmfSeries>(dir_ / "particles.xmf", false);
@@ -39,6 +50,13 @@ void ParticleOutput::write() {
   w.write_points_vec3("particles/velocity", block, own(m_.vx), own(m_.vy), own(m_.vz));
   w.write_points("particles/damage", block, own(m_.damage));
   w.write_points("particles/max_principal_stress", block, own(smax_));
+  // The symmetric stress tensor's six components (Pa), one dataset each.
+  for (std::size_t c = 0; c < kStressParts.size(); ++c) {
+    auto& v = stress_[c];
+    v.resize(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = sigma_[9 * i + kStressParts[c].row * 3 + kStressParts[c].col];
+    w.write_points(std::string("particles/stress_") + kStressParts[c].name, block, std::span<const double>(v));
+  }
   w.write_points("particles/id", block, std::span<const std::int64_t>(ids));
   w.write_points("particles/removed", block, std::span<const std::int64_t>(removed_));
   update_markers(m_, markers_);
@@ -59,6 +77,9 @@ void ParticleOutput::write() {
                      XdmfAttribute::scalar("max_principal_stress", "particles/max_principal_stress"),
                      XdmfAttribute::int_scalar("id", "particles/id"),
                      XdmfAttribute::int_scalar("removed", "particles/removed")};
+    for (const auto& part : kStressParts)
+      ps.attributes.push_back(XdmfAttribute::scalar(std::string("stress_") + part.name,
+                                                    std::string("particles/stress_") + part.name));
     XdmfPointSet ms;
     ms.name = "markers";
     ms.count = mblock.global;

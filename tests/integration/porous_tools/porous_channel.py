@@ -12,6 +12,8 @@ fracture 10), the whole chain:
   is not stepped (no broken bonds, zero displacement);
 - fracture at a low s0 (calibrated at exceedance 0.05): bonds break, the porosity rises, fragments
   are removed and counted, the calibration is written;
+- particle snapshots every output.fields_every windows; the written stress tensor's largest
+  eigenvalue equals the written max_principal_stress;
 - a restart from the checkpoint after window 15 (in the fracture phase) ends bit for bit like the
   uninterrupted run;
 - tools/porous_plots.py makes its plots and the Kozeny–Carman comparison from the run.
@@ -25,6 +27,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "tools"))
 from fsi_testlib import Report, Runner, args  # noqa: E402
+import numpy as np  # noqa: E402
 import porous_common as pc  # noqa: E402
 
 a = args()
@@ -76,6 +79,21 @@ rep.check("porosity_rises", float(so["porosity"][-1]) - float(so["porosity"][0])
 rep.value("broken_bonds_last", float(so["broken_bonds"][-1]))
 rep.value("porosity_last", float(so["porosity"][-1]))
 rep.value("particles_removed_last", float(so["particles_removed"][-1]))
+# Particle snapshots every 10 windows (output.fields_every) besides the calibration's and the
+# end's; the stress tensor's largest eigenvalue is the max_principal_stress written beside it.
+snaps = pc.particle_snapshots(os.path.join(out, "solid"))
+times = sorted(pc.read_particles(f, ())["time"] for f in snaps)
+rep.check("particle_snapshot_times", int(len(times) == 3 and abs(times[0] - 0.1) < 1e-9 and abs(times[1] - 0.1) < 1e-9
+                                         and abs(times[2] - 0.2) < 1e-9), 1, 0, "equal")
+parts = ["stress_" + c for c in ("xx", "yy", "zz", "xy", "xz", "yz")]
+last = pc.read_particles(snaps[-1], tuple(parts) + ("max_principal_stress",))
+sig = np.zeros((last["stress_xx"].size, 3, 3))
+for (i, j), name in zip(((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)), parts):
+    sig[:, i, j] = sig[:, j, i] = last[name]
+eig_max = np.linalg.eigvalsh(sig)[:, -1]
+scale = float(np.abs(eig_max).max())
+rep.check("max_principal_is_tensor_eigenvalue", float(np.abs(eig_max - last["max_principal_stress"]).max()) / scale,
+          0.0, 1e-9, "abs")
 # Restart in the fracture phase.
 rc2, text2, _, out2, _ = r.run(scene, "restarted", sets, restart=out)
 if rc2 != 0:
