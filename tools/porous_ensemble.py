@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """Ensemble of porous-channel runs: seeds × porosity × G0, then mean ± standard deviation.
 
-usage: porous_ensemble.py SCENE --out DIR [--seeds 1 2 3] [--porosity 0.6 0.7] [--g0 1 10]
-                          [--jobs N] [--shape-index 0] [--set KEY=VALUE ...] [--bin BIN]
+usage: porous_ensemble.py SCENE --out DIR [--seeds 1 2 3] [--porosity 0.6 0.7]
+                          (--g0 1 10 | --exceedance 0.001 0.003) [--jobs N] [--shape-index 0] [--set KEY=VALUE ...] [--bin BIN]
                           [--aggregate-only] [--runner CMD]
 
 Each case runs `tools/fsi_run.py SCENE --bin BIN --out DIR/<case> --force` with
   --set solid.shape[I].seed=S  --set solid.shape[I].porosity=P  --set solid.fracture_energy=G
 (I = --shape-index, the [[solid.shape]] entry of the porous medium; the bracket form is
 understood by the scene override parser, common/src/config.cpp) plus every --set given here.
+--exceedance replaces --g0 for scenes that calibrate G0 from the stretches at the fracture
+phase's start (the seed's two G0 cases are exceedances 0.1% and 0.3%): each case rewrites that
+phase's "PARTICIPANT.calibrate_exceedance=..." setting (--set schedule[J].settings=[...]); case
+directories are then p<P>_e<E>_s<S>.
 --jobs N runs N cases at once (default: as many as fit the cores, each case's ranks counted
 from the scene's [[participant]] ranks); cases are independent, so the order does not matter.
 A case's log is DIR/<case>.log; a failed case is reported and left out of the statistics.
@@ -21,6 +25,7 @@ against t/t0 with ±1 σ bands to DIR/ensemble.png. --aggregate-only skips the r
 """
 import argparse
 import itertools
+import json
 import os
 import shlex
 import subprocess
@@ -39,13 +44,32 @@ sys.path.insert(0, HERE)
 import porous_common as pc  # noqa: E402
 
 
+def case_tag(g):
+    """g = ("g", G0 in J/m²) or ("e", a calibration exceedance)."""
+    return f"{g[0]}{g[1]:g}"
+
+
 def case_name(p, g, s):
-    return f"p{p:g}_g{g:g}_s{s}"
+    return f"p{p:g}_{case_tag(g)}_s{s}"
 
 
-def case_overrides(p, g, s, shape_index, extra):
+def exceedance_override(scene_path, e):
+    """--set for the phase whose settings calibrate s0, with the exceedance replaced by e."""
+    with open(scene_path, "rb") as f:
+        scene = tomllib.load(f)
+    for j, phase in enumerate(scene.get("schedule", [])):
+        settings = list(phase.get("settings", []))
+        if any(".calibrate_exceedance=" in x for x in settings):
+            new = [x.split("=")[0] + f"={e!r}" if ".calibrate_exceedance=" in x else x for x in settings]
+            return f"schedule[{j}].settings=" + json.dumps(new)
+    raise SystemExit(f"porous_ensemble: {scene_path}: no [[schedule]] phase sets calibrate_exceedance; "
+                     "--exceedance needs one (or use --g0)")
+
+
+def case_overrides(p, g, s, shape_index, extra, scene_path=None):
+    material = (f"solid.fracture_energy={g[1]!r}" if g[0] == "g" else exceedance_override(scene_path, g[1]))
     return [f"solid.shape[{shape_index}].seed={s}", f"solid.shape[{shape_index}].porosity={p!r}",
-            f"solid.fracture_energy={g!r}"] + list(extra)
+            material] + list(extra)
 
 
 def scene_ranks(scene_path):
@@ -66,7 +90,7 @@ def run_cases(a, cases):
             cmd = runner + [a.scene, "--out", os.path.join(a.out, name), "--force"]
             if a.bin:
                 cmd += ["--bin", a.bin]
-            for o in case_overrides(p, g, s, a.shape_index, a.set):
+            for o in case_overrides(p, g, s, a.shape_index, a.set, a.scene):
                 cmd += ["--set", o]
             log = open(os.path.join(a.out, name + ".log"), "w")
             print("porous_ensemble: " + " ".join(shlex.quote(c) for c in cmd), flush=True)
@@ -134,7 +158,9 @@ def main(argv=None):
     ap.add_argument("--out", required=True)
     ap.add_argument("--seeds", type=int, nargs="+", default=[1])
     ap.add_argument("--porosity", type=float, nargs="+", required=True)
-    ap.add_argument("--g0", type=float, nargs="+", required=True)
+    axis = ap.add_mutually_exclusive_group(required=True)
+    axis.add_argument("--g0", type=float, nargs="+", help="fracture energies G0 (J/m²)")
+    axis.add_argument("--exceedance", type=float, nargs="+", help="calibration exceedances (instead of --g0)")
     ap.add_argument("--jobs", type=int, default=0)
     ap.add_argument("--shape-index", type=int, default=0)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
@@ -143,11 +169,12 @@ def main(argv=None):
     ap.add_argument("--aggregate-only", action="store_true")
     a = ap.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
-    cases = list(itertools.product(a.porosity, a.g0, a.seeds))
+    materials = [("g", g) for g in a.g0] if a.g0 else [("e", e) for e in a.exceedance]
+    cases = list(itertools.product(a.porosity, materials, a.seeds))
     failed = [] if a.aggregate_only else run_cases(a, cases)
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     written = 0
-    for ci, (p, g) in enumerate(itertools.product(a.porosity, a.g0)):
+    for ci, (p, g) in enumerate(itertools.product(a.porosity, materials)):
         runs, t0, diameter = [], 1.0, 0.0
         for s in a.seeds:
             name = case_name(p, g, s)
@@ -163,9 +190,10 @@ def main(argv=None):
         if not runs:
             continue
         agg = aggregate(runs)
-        write_csv(os.path.join(a.out, f"ensemble_p{p:g}_g{g:g}.csv"), agg)
+        write_csv(os.path.join(a.out, f"ensemble_p{p:g}_{case_tag(g)}.csv"), agg)
         written += 1
-        label = f"φ = {p:g}, G0 = {g:g} ({len(runs)} seeds)"
+        what = f"G0 = {g[1]:g}" if g[0] == "g" else f"exceedance {g[1]:g}"
+        label = f"φ = {p:g}, {what} ({len(runs)} seeds)"
         x = agg["t"] / t0
         for ax, key, scale in ((ax1, "porosity", 1.0), (ax2, "permeability", diameter**2 if diameter > 0 else 1.0)):
             if key + "_mean" in agg:

@@ -17,7 +17,7 @@ a = ap.parse_args()
 kv = dict(s.split("=", 1) for s in a.set)
 seed = int(kv["solid.shape[0].seed"])
 por = float(kv["solid.shape[0].porosity"])
-assert "solid.fracture_energy" in kv and kv.get("coupling.window") == "0.5", kv
+assert ("solid.fracture_energy" in kv or any(k.startswith("schedule[") for k in kv)) and kv.get("coupling.window") == "0.5", kv
 if seed == 4:
     sys.exit(3)
 for d in ("fluid", "solid"):

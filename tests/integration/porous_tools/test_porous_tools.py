@@ -157,5 +157,18 @@ check(p.returncode == 1 and "p0.6_g5_s4 failed" in p.stderr, "a failing case is 
 d1 = np.genfromtxt(os.path.join(ens + "_fail", "ensemble_p0.6_g5.csv"), delimiter=",", names=True)
 check(np.all(d1["seeds"] == 1) and np.all(d1["porosity_std"] == 0), "statistics of the remaining seed")
 
+# The G0 axis as calibration exceedances: the calibrating phase's settings rewritten per case.
+with open(scene, "a") as f:
+    f.write('\n[[schedule]]\nstart = 0.0\n\n[[schedule]]\nstart = 1.0\n'
+            'settings = ["solid.breaking=true", "solid.calibrate_exceedance=0.001"]\n')
+p = run(["/usr/bin/python3", os.path.join(TOOLS, "porous_ensemble.py"), scene, "--out", ens + "_e", "--seeds", "1",
+         "--porosity", "0.6", "--exceedance", "0.003", "--set", "coupling.window=0.5",
+         "--runner", "/usr/bin/python3 " + os.path.join(HERE, "fake_run.py")])
+check(p.returncode == 0, "porous_ensemble.py --exceedance exits 0: " + p.stderr.strip()[-300:])
+ov = open(os.path.join(ens + "_e", "p0.6_e0.003_s1", "overrides.txt")).read().split()
+check('schedule[1].settings=["solid.breaking=true",' in ov and '"solid.calibrate_exceedance=0.003"]' in ov,
+      "the calibrating phase's exceedance rewritten: " + " ".join(ov))
+check(os.path.exists(os.path.join(ens + "_e", "ensemble_p0.6_e0.003.csv")), "ensemble_p0.6_e0.003.csv written")
+
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
