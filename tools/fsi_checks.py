@@ -2,10 +2,13 @@
 programs named by the scene, participant names, the output and restart directories, run length
 and a memory estimate. Each check raises CheckError with a one-line reason; nothing here creates
 or deletes anything."""
+import difflib
 import math
 import os
 import re
 import tomllib
+
+import fsi_metrics
 
 MAX_SCENE_BYTES = 4 << 20  # a scene is a few kB of TOML; anything larger is not a scene
 RUN_MARK = ".porofsi-run"  # written into every run directory ./fsi run creates (--force removes only those)
@@ -159,20 +162,61 @@ def run_length(scene, coupled):
 COUPLER_METRICS = ("windows", "iterations_mean", "iterations_max", "iterations_total", "unconverged_windows")
 
 
-def verification_metrics(scene, names):
-    """[[verification]] metrics are PARTICIPANT.KEY or coupler.KEY (coupler/src/coupler_driver.cpp);
-    a metric of no participant would only show up as missing at the end of the run."""
-    known = list(COUPLER_METRICS) + [f"substeps_{n}" for n in names]
-    for c in scene.get("verification", []):
+def _verification_lines(scene_path):
+    """(line number, text) of each [[verification]] table's `metric =` line in the user's scene,
+    in table order (None where the table has none); TOML's parser keeps no positions."""
+    lines, inside = [], False
+    try:
+        with open(scene_path, encoding="utf-8", errors="replace") as f:
+            text = f.read().splitlines()
+    except OSError:
+        return lines
+    for no, ln in enumerate(text, start=1):
+        s = ln.strip()
+        if re.match(r"\[\[\s*verification\s*\]\]", s):
+            lines.append(None)
+            inside = True
+        elif s.startswith("["):
+            inside = False
+        elif inside and re.match(r"metric\s*=", s) and lines[-1] is None:
+            lines[-1] = (no, s)
+    return lines
+
+
+def verification_metrics(scene, parts, scene_path):
+    """[[verification]] metrics are PARTICIPANT.KEY (a key that participant's program reports at
+    the end, tools/fsi_metrics.py) or coupler.KEY (coupler/src/coupler_driver.cpp); anything else
+    would only show up as a missing metric at the end of the run."""
+    names = [p["name"] for p in parts]
+    programs = {p["name"]: p["program"] for p in parts}
+    coupler = list(COUPLER_METRICS) + [f"substeps_{n}" for n in names]
+    lines = _verification_lines(scene_path)
+    for i, c in enumerate(scene.get("verification", [])):
         metric = str(c.get("metric", ""))
+        line = lines[i] if i < len(lines) else None
+        if line and re.search(r"""=\s*(["'])""" + re.escape(metric) + r"\1", line[1]):
+            where = f"{scene_path}:{line[0]}: [[verification]]"
+        else:  # a --set override (or an inline table): no line holds this metric
+            where = f"{scene_path}: [[verification]] #{i + 1}"
         who, _, key = metric.partition(".")
         if who == "coupler":
-            if key not in known:
-                raise CheckError(f"[[verification]] metric '{metric}': the coupler reports only "
-                                 f"{', '.join('coupler.' + k for k in known)}")
-        elif who not in names or not key:
-            raise CheckError(f"[[verification]] metric '{metric}' must be PARTICIPANT.KEY with a participant of the "
-                             f"scene ({', '.join(names)}) or coupler.KEY")
+            if key not in coupler:
+                raise CheckError(f"{where} metric '{metric}': the coupler reports only "
+                                 f"{', '.join('coupler.' + k for k in coupler)}")
+            continue
+        if who not in names or not key:
+            raise CheckError(f"{where} metric '{metric}' must be PARTICIPANT.KEY with a "
+                             f"participant of the scene ({', '.join(names)}) or coupler.KEY")
+        known = fsi_metrics.reported(programs[who], scene, who)
+        if known is None or key in known[0]:
+            continue  # a program of the user's: its metrics are known only at the end of the run
+        have, why = known
+        close = difflib.get_close_matches(key, have, n=1)
+        need = f" (reported only with {why[key]})" if key in why else \
+            f" (did you mean '{who}.{close[0]}'?)" if close else ""
+        raise CheckError(f"{where} metric '{metric}': {os.path.basename(programs[who])} "
+                         f"(participant '{who}') does not report '{key}' in this scene{need}; it reports "
+                         f"{', '.join(sorted(have))}")
 
 
 def fluid_decomposition(section, ranks):

@@ -11,9 +11,17 @@ import time
 
 STOP_GRACE_S = 5.0  # SIGTERM to SIGKILL when stopping the job
 FAIL_GRACE_S = 15.0  # after the first failure, how long the others get to end by themselves
-ERROR_RE = re.compile(rb"^(\S+): (error|blow-up|verification failed)\b")
+# Open MPI's mpirun sometimes crashes or hangs (PMIx teardown) after its programs ended abnormally:
+# one whose programs are all gone is killed after this long, and its status comes from the output
+ORPHAN_GRACE_S = 10.0
+DRAIN_S = 5.0  # after every mpirun ended, how long a leftover holder of their output may keep it open
+LAUNCHERS = ("mpirun", "orterun", "mpiexec", "orted", "prterun", "prted", "ompi-server")
+ERROR_RE = re.compile(rb"^(\S+): (error|blow-up|verification failed|internal error)\b")
+# the exit status (docs/protocol.md section 6) of each kind of error line of run_program
+STATUS_OF_KIND = {"error": 1, "verification failed": 2, "blow-up": 3, "peer failure": 4, "internal error": 5}
+PEER_FAILURE_RE = re.compile(rb"^\S+( \S+)?: peer failure\b")
 # lines every rank of a program prints alike: shown once
-REPEATED_RE = re.compile(rb"^\S+( \S+)?: (error|blow-up|peer failure)\b")
+REPEATED_RE = re.compile(rb"^\S+( \S+)?: (error|blow-up|peer failure|internal error)\b")
 # mpirun's reports of the first failing rank: a non-zero exit, or a death by a signal
 COUPLER_GONE_RE = re.compile(rb"the coupler (died|is gone)")
 COUPLER_BLAMES_RE = re.compile(rb"^fsi-coupler: .*participant '([^']+)' (failed|died)")
@@ -76,7 +84,11 @@ class Supervisor:
         self.procs, self.cmds, self.signum = [], [], None
         self.errors_seen, self.first_error, self.failed_rank = set(), None, None
         self.partial, self.hung, self.failed_launch, self.killed = {}, None, None, None
-        self.coupler_gone, self.blamed = False, None
+        self.coupler_gone, self.blamed, self.peer_failure = False, None, False
+        # per launch: its programs were seen running; since when mpirun runs without them; whether
+        # the launcher killed it for that; whether its programs had ended when it ended
+        self.children_seen, self.alone_since, self.orphaned, self.ended_alone = [], [], set(), []
+        self.signaled = set()  # launches the launcher signalled (stop, grace over)
 
     def _on_signal(self, signum, _frame):
         if self.signum is not None:  # a second Ctrl-C: no more grace
@@ -90,6 +102,8 @@ class Supervisor:
         logf.flush()
 
     def _kill_all(self, sig):
+        # launches still running when signalled here: a signal status of theirs is the launcher's doing
+        self.signaled.update(i for i, p in enumerate(self.procs) if p.returncode is None)
         for p in self.procs:
             try:
                 os.killpg(p.pid, sig)
@@ -110,6 +124,8 @@ class Supervisor:
                 self.errors_seen.add(ln)
             if ERROR_RE.match(ln) and self.first_error is None:
                 self.first_error = ln.decode(errors="replace")
+            if PEER_FAILURE_RE.match(ln):
+                self.peer_failure = True
             if COUPLER_GONE_RE.search(ln):
                 self.coupler_gone = True
             m = COUPLER_BLAMES_RE.match(ln)
@@ -157,16 +173,23 @@ class Supervisor:
                 self.say(f"fsi run: cannot start {c[0]}: {e.strerror} (is Open MPI installed? ./fsi setup)", logf)
                 self._kill_all(signal.SIGTERM)
                 for p in self.procs:
-                    p.wait()
+                    try:
+                        p.wait(timeout=STOP_GRACE_S)
+                    except subprocess.TimeoutExpired:
+                        os.killpg(p.pid, signal.SIGKILL)
+                        p.wait()
+                    self._reap_group(p.pid)
                 return 1
         self.cmds = cmds
+        n = len(self.procs)
+        self.children_seen, self.alone_since, self.ended_alone = [False] * n, [None] * n, [None] * n
         sel = selectors.DefaultSelector()
         for i, p in enumerate(self.procs):
             os.set_blocking(p.stdout.fileno(), False)
             sel.register(p.stdout, selectors.EVENT_READ, i)
         open_streams, t0 = len(self.procs), time.time()
         first_fail, failed_at, stop_at, started = 0, None, None, self.start_marker is None
-        seen = b""
+        all_ended_at, seen = None, b""
         while open_streams:
             for key, _ in sel.select(timeout=0.2):
                 try:
@@ -200,28 +223,109 @@ class Supervisor:
                          f"{': ' + self.hung if self.hung else ''}; stopping it", logf)
                 self._kill_all(signal.SIGTERM)
                 stop_at, first_fail = now, first_fail or 1
+            running = self._programs()
+            self._watch_orphans(now, running, names, logf)
             for i, p in enumerate(self.procs):
                 rc = p.poll()
+                if rc is not None and self.ended_alone[i] is None:
+                    # whether mpirun ended (or crashed) with none of its programs running
+                    self.ended_alone[i] = not self._programs().get(p.pid)
+                    if not self.ended_alone[i] and rc < 0 and i not in self.signaled:
+                        self._reap_group(p.pid)  # mpirun crashed under its programs: end them
                 if rc not in (None, 0) and not first_fail:
                     first_fail, failed_at, self.failed_launch = rc, now, i
             if failed_at and now - failed_at > FAIL_GRACE_S:
                 self._kill_all(signal.SIGKILL)
             if stop_at and now - stop_at > STOP_GRACE_S:
                 self._kill_all(signal.SIGKILL)
+            if all_ended_at is None and all(p.poll() is not None for p in self.procs):
+                all_ended_at = now
+            if all_ended_at and now - all_ended_at > DRAIN_S:
+                # every mpirun ended but something of theirs still holds the output open
+                for key in list(sel.get_map().values()):
+                    sel.unregister(key.fileobj)
+                break
         for p in self.procs:
-            p.wait()
+            try:
+                p.wait(timeout=STOP_GRACE_S)
+            except subprocess.TimeoutExpired:  # it closed its output but lives on
+                self.signaled.add(self.procs.index(p))
+                try:
+                    os.killpg(p.pid, signal.SIGKILL)
+                except (ProcessLookupError, PermissionError):
+                    pass
+                p.wait()
             self._reap_group(p.pid)
+            p.stdout.close()
         if self.signum is not None:
             self.say(f"fsi run: stopped by {signal.Signals(self.signum).name}", logf)
             return 128 + self.signum
-        for name, p in zip(names, self.procs):
-            if p.returncode and not first_fail:
-                first_fail = p.returncode
+        statuses = [self._status(i, p, names, logf) for i, p in enumerate(self.procs)]
+        if first_fail and self.failed_launch is not None:
+            first_fail = statuses[self.failed_launch] or first_fail
+        if first_fail < 0 or first_fail == 0:
+            first_fail = next((st for st in statuses if st), 0)
         if first_fail:
             prog, reason = self._blame(names)
             self.say(f"fsi run: {prog} failed{': ' + reason if reason else ''} (exit status {first_fail}; see "
                      f"{self.log_path})", logf)
         return first_fail
+
+    def _programs(self):
+        """{mpirun pid: pids of its programs still running}: the processes of its session other
+        than Open MPI's own (mpirun puts each program in its own process group, all in the session
+        of mpirun, which the launcher starts as a session leader)."""
+        found = {p.pid: [] for p in self.procs}
+        for pid, sid in session_pids(set(found), with_sid=True):
+            try:
+                with open(f"/proc/{pid}/stat", "rb") as f:
+                    stat = f.read()
+                comm = stat[stat.index(b"(") + 1:stat.rindex(b")")].decode(errors="replace")
+                state = stat[stat.rindex(b")") + 2:stat.rindex(b")") + 3]
+            except (OSError, ValueError):
+                continue
+            if pid != sid and state != b"Z" and comm not in LAUNCHERS:
+                found[sid].append(pid)
+        return found
+
+    def _watch_orphans(self, now, running, names, logf):
+        """An mpirun still running ORPHAN_GRACE_S after all of its programs ended is killed."""
+        for i, p in enumerate(self.procs):
+            if p.poll() is not None or i in self.orphaned:
+                continue
+            if running.get(p.pid):
+                self.children_seen[i], self.alone_since[i] = True, None
+            elif self.children_seen[i] and self.alone_since[i] is None:
+                self.alone_since[i] = now
+            elif self.alone_since[i] is not None and now - self.alone_since[i] > ORPHAN_GRACE_S:
+                self.orphaned.add(i)
+                self.say(f"fsi run: mpirun of {names[i]} did not exit {ORPHAN_GRACE_S:.0f} s after its programs "
+                         f"ended (an Open MPI teardown hang); killing it", logf)
+                try:
+                    os.killpg(p.pid, signal.SIGKILL)
+                except (ProcessLookupError, PermissionError):
+                    pass
+
+    def _status(self, i, p, names, logf):
+        """A launch's exit status. mpirun passes on its first failing program's status; when mpirun
+        itself crashed (a signal) or was killed here for hanging, that status is lost and comes from
+        the programs' output instead: the first error line's kind, else a peer failure, else 0 if
+        the programs were seen running, had all ended and none reported a failure, else the
+        internal-error status (nothing is known)."""
+        rc = p.returncode
+        if (rc >= 0 or i in self.signaled) and i not in self.orphaned:
+            return rc if rc >= 0 else 0  # killed here: its status is the one the launcher reports
+        if i not in self.orphaned:
+            self.say(f"fsi run: mpirun of {names[i]} ended by {signal.Signals(-rc).name} "
+                     f"{'after its programs ended' if self.ended_alone[i] else 'while its programs ran'}; "
+                     f"their exit status is taken from their output", logf)
+        if self.first_error:
+            return STATUS_OF_KIND[ERROR_RE.match(self.first_error.encode()).group(2).decode()]
+        if self.peer_failure:
+            return STATUS_OF_KIND["peer failure"]
+        if i in self.orphaned or (self.ended_alone[i] and self.children_seen[i]):
+            return 0  # its programs ran, ended and reported no failure
+        return STATUS_OF_KIND["internal error"]
 
     def _reap_group(self, sid):
         """Kills whatever is left of a launch: every process in its session (mpirun puts each
@@ -285,15 +389,16 @@ class Supervisor:
         return names[0], ""
 
 
-def session_pids(sids):
-    """Processes (other than this one) whose session is one of sids."""
+def session_pids(sids, with_sid=False):
+    """Processes (other than this one) whose session is one of sids (with it: (pid, sid) pairs)."""
     found = []
     for pid in os.listdir("/proc"):
         if not pid.isdigit() or int(pid) == os.getpid():
             continue
         try:
-            if os.getsid(int(pid)) in sids:
-                found.append(int(pid))
+            sid = os.getsid(int(pid))
         except OSError:
             continue
+        if sid in sids:
+            found.append((int(pid), sid) if with_sid else int(pid))
     return found

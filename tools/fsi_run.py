@@ -91,7 +91,7 @@ def check_resolved(plan, resolved, args):
         scene = fsi_checks.load_toml(resolved)
         parts = plan["participants"]
         fsi_checks.run_length(scene, not plan["standalone"])
-        fsi_checks.verification_metrics(scene, [p["name"] for p in parts])
+        fsi_checks.verification_metrics(scene, parts, os.path.abspath(args.scene))
         for p in parts:
             if os.path.basename(p["program"]) == "fsi-fluid":
                 fsi_checks.fluid_decomposition(scene.get(p["name"], {}), p["ranks"])

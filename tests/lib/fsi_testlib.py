@@ -37,14 +37,23 @@ class Runner:
         """Runs a scene; returns (exit code, output text, metrics dict or None, out dir, seconds)."""
         out = os.path.join(self.work, name)
         t0 = time.time()
-        proc = subprocess.run(self.command(scene, out, sets, launch, restart), env=ENV, capture_output=True,
-                              text=True, timeout=timeout)
+        proc = subprocess.Popen(self.command(scene, out, sets, launch, restart), env=ENV, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, start_new_session=True)
+        try:
+            stdout, stderr = proc.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            stdout, stderr = stop(proc), f"\n[test] the launcher did not finish within {timeout} s; stopped it\n"
+            for pid in run_pids(out):  # a timed-out test leaves no run behind
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except OSError:
+                    pass
         metrics = None
         mpath = os.path.join(out, "metrics.json")
         if os.path.exists(mpath):
             with open(mpath) as f:
                 metrics = json.load(f)
-        return proc.returncode, proc.stdout + proc.stderr, metrics, out, time.time() - t0
+        return proc.returncode, stdout + stderr, metrics, out, time.time() - t0
 
 
 class Report:
@@ -139,14 +148,28 @@ def run_pids(out_dir):
     return found
 
 
+def stop(proc, grace=15.0):
+    """Stops a launcher started with start_new_session as a user would: SIGTERM (it stops its
+    whole job within its 5 s grace), SIGKILL to its group after `grace`. Returns its output."""
+    try:
+        os.killpg(proc.pid, signal.SIGTERM)
+        out, err = proc.communicate(timeout=grace)
+    except (subprocess.TimeoutExpired, ProcessLookupError):
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        out, err = proc.communicate()
+    return (out or "") + (err or "")
+
+
 def finish(proc, timeout):
-    """Waits for a launch started with start_new_session; kills its session's group after timeout.
+    """Waits for a launch started with start_new_session; stops it (stop()) after timeout.
     Returns its output text."""
     try:
         text, _ = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        text, _ = proc.communicate()
+        text = stop(proc)
     return text
 
 
@@ -161,3 +184,26 @@ def wait_for(pred, timeout, step=0.1):
 
 def value(metrics, key):
     return metrics["values"][key] if metrics and key in metrics.get("values", {}) else float("nan")
+
+
+def check_reported_metrics(rep, key, out, metrics, tools_dir):
+    """Each participant's end-of-run metrics in metrics.json (NAME.key values) are exactly the
+    ones tools/fsi_metrics.py says its program reports for the run's resolved scene (what ./fsi
+    run validates [[verification]] metrics against before the start)."""
+    import tomllib
+    sys.path.insert(0, tools_dir)
+    import fsi_metrics
+    with open(os.path.join(out, "scene.toml"), "rb") as f:
+        scene = tomllib.load(f)
+    values = (metrics or {}).get("values", {})
+    for p in scene.get("participant", []):
+        name = p["name"]
+        known = fsi_metrics.reported(p["program"], scene, name)
+        if known is None:
+            continue
+        got = sorted(k[len(name) + 1:] for k in values if k.startswith(name + "."))
+        want = sorted(known[0])
+        if got != want:
+            print(f"{key}: participant '{name}' ({p['program']}) reported {got}; tools/fsi_metrics.py says {want}: "
+                  f"missing there {sorted(set(got) - set(want))}, not reported {sorted(set(want) - set(got))}")
+        rep.check(f"{key}_{name}_metrics_declared", 1.0 if got == want else 0.0, 1.0, 0, "equal")

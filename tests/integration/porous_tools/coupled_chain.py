@@ -23,7 +23,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "tools"))
-from fsi_testlib import Report, Runner, args  # noqa: E402
+from fsi_testlib import Report, Runner, args, check_reported_metrics  # noqa: E402
 import porous_common as pc  # noqa: E402
 
 a = args()
@@ -67,6 +67,8 @@ before = so["critical_stretch"][so["t"] <= 0.25 + 1e-12]
 after = so["critical_stretch"][so["t"] > 0.25 + 1e-12]
 rep.check("s0_before_is_the_scene_s0", int(all(before != s0)), 1, 0, "equal")
 rep.check("s0_after_is_calibrated", int(all(after == s0)), 1, 0, "equal")
+# the channel, medium and calibration metrics are the ones ./fsi run validates against
+check_reported_metrics(rep, "chain", out, m, os.path.join(a.root, "tools"))
 rep.check("metrics_calibrated_s0", (m or {}).get("values", {}).get("solid.calibrated_s0", -1), s0, 0, "equal")
 rep.check("snapshots", len(pc.particle_snapshots(os.path.join(out, "solid"))), 2, 0, "equal")
 rep.value("broken_bonds_last", float(so["broken_bonds"][-1]))

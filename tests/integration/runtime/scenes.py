@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Every scene shipped under configs/ runs through ./fsi run as the README says (shortened with
 --set where its full run is long) and exits 0 without an error line; a verification scene writes
-metrics.json whose checks pass. A scene added to configs/ without an
+metrics.json whose checks pass; a coupled one reports exactly the participant metrics
+tools/fsi_metrics.py declares (what [[verification]] metrics are validated against). A scene added to configs/ without an
 entry here fails the test, so no shipped scene can break unnoticed."""
 import glob
 import json
@@ -11,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
-from fsi_testlib import ENV, Report, Runner, args  # noqa: E402
+from fsi_testlib import ENV, Report, Runner, args, check_reported_metrics  # noqa: E402
 
 a = args()
 r = Runner(a.root, a.bin, a.work)
@@ -50,6 +51,18 @@ SCENES = {
     V + "coupled_sphere_array.toml": ([], [], True),
     V + "coupled_oscillating_sphere.toml": (["run.end_time=0.5"], [], True),
 }
+# every scene the README and docs/ name exists (a renamed scene leaves no dead command behind)
+named, missing = 0, 0
+for doc in ["README.md"] + sorted(glob.glob(os.path.join(a.root, "docs", "*.md"))):
+    text = open(os.path.join(a.root, doc)).read()
+    for no, ln in enumerate(text.splitlines(), start=1):
+        for rel in re.findall(r"configs/[A-Za-z0-9_./-]*?\.toml", ln):
+            named += 1
+            if not os.path.isfile(os.path.join(a.root, rel)):
+                missing += 1
+                print(f"{os.path.relpath(doc, a.root)}:{no}: names {rel}, which does not exist")
+rep.value("doc_scene_paths", named)
+rep.check("doc_scenes_missing", missing, 0, 0, "equal")
 shipped = sorted(os.path.relpath(p, a.root) for p in glob.glob(os.path.join(a.root, "configs", "**", "*.toml"),
                                                                 recursive=True))
 for rel in shipped:
@@ -74,4 +87,7 @@ for rel in shipped:
     rep.check(f"{key}_no_error", 0.0 if re.search(r"(^|\n)\S+: error: |Traceback", text) else 1.0, 1.0, 0, "equal")
     if verifies:
         rep.check(f"{key}_writes_metrics", 1.0 if metrics and metrics.get("checks") else 0.0, 1.0, 0, "equal")
+    if ok and metrics and any(k.startswith("coupler.") for k in metrics.get("values", {})):
+        # a coupled verification scene: every participant's metrics, as ./fsi run validates them
+        check_reported_metrics(rep, key, out, metrics, os.path.join(a.root, "tools"))
 rep.finish()

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Bad input that only the launcher can see is refused before the output directory exists, with a
 one-line reason and no traceback: the scene path (directory, FIFO, device, huge file), program
-paths, participant names, run length, fluid decomposition, integers beyond 32 bits, a memory
+paths, participant names, run length, verification metrics (owner and key), fluid decomposition, integers beyond 32 bits, a memory
 estimate, restart directories, output paths (under /proc, below a file, too long) and --force
 on directories ./fsi run did not make."""
 import os
@@ -102,9 +102,26 @@ out, _ = refused("metric_unknown_coupler", write("metric_c", osc_text.replace('m
                                                                             'metric = "coupler.bogus"')),
                  ["coupler.bogus", "coupler.windows"])
 no_dir("metric_unknown_coupler", out)
+# a key the participant's program does not report (a typo; a metric of another configuration),
+# at the metric's line, with the keys it does report
+block_path = r.scene("configs/verification/coupled_startup_free_block.toml")
+block_text = open(block_path).read()
+metric_line = block_text.splitlines().index('metric = "solid.markers_loaded"') + 1
+for name, bad, needles in (("metric_unknown_key", "solid.markers_loadd", ["does not report 'markers_loadd'",
+                                                                         "markers_loaded, max_displacement"]),
+                           ("metric_other_configuration", "solid.porosity",
+                            ["does not report 'porosity'", "solid.medium_min/medium_max"]),
+                           ("metric_fluid_key", "fluid.permeability", ["fsi-fluid (participant 'fluid')",
+                                                                      "[fluid.channel]", "kinetic_energy"])):
+    scene = write(name, block_text.replace('metric = "solid.markers_loaded"', f'metric = "{bad}"'))
+    out, _ = refused(name, scene, [f"{scene}:{metric_line}", f"metric '{bad}'"] + needles)
+    no_dir(name, out)
+# a metric set with --set has no line: the table is named instead
+out, _ = refused("metric_from_set", block_path, [f"{block_path}: [[verification]] #1", "'bogus'"],
+                 ['verification[0].metric="solid.bogus"'])
+no_dir("metric_from_set", out)
 
 # schedule settings a participant does not know: refused by its --check, at the entry's line
-block_text = open(r.scene("configs/verification/coupled_startup_free_block.toml")).read()
 for who, needle in (("solid", "fsi-solid knows the phase setting"), ("fluid", "fsi-fluid knows the phase setting")):
     scene = write(f"phase_{who}", block_text + f'\n[[schedule]]\nstart = 0.0\nsettings = ["{who}.bogus=1"]\n')
     line = len(block_text.splitlines()) + 4  # the settings line
