@@ -255,6 +255,9 @@ class Supervisor:
                 except (ProcessLookupError, PermissionError):
                     pass
                 p.wait()
+            i = self.procs.index(p)
+            if self.ended_alone[i] is None:  # its output closed before the loop saw it end
+                self.ended_alone[i] = not self._programs().get(p.pid)
             self._reap_group(p.pid)
             p.stdout.close()
         if self.signum is not None:

@@ -107,12 +107,16 @@ int serve(Participant& link, CoupledSolver& solver, const std::string& name, std
           link.done(report, solver.outgoing(a));
           break;
         }
+        // Done only when every rank is through with its files (rank 0 answers alone): the coupler
+        // then writes the manifest and renames the checkpoint directory, or may delete old ones
         case CommandKind::Checkpoint:
           solver.write_checkpoint(c.directory);
+          MPI_Barrier(link.comm());
           link.done(report);
           break;
         case CommandKind::Restore:
           solver.read_checkpoint(c.directory);
+          MPI_Barrier(link.comm());
           link.done(report);
           break;
         case CommandKind::Stop:

@@ -11,7 +11,8 @@ uninterrupted run ends. Damage the manifest cannot see (a NaN written and the ma
 to match, as if a participant had written it) must be refused by the participant's reader
 naming the file and the field. A restart with a changed fluid.grid or solid.spacing must name
 the key and exit non-zero, no program crashing. (Open MPI's mpirun itself sometimes hangs or
-crashes after aborting such a job: launch.py ends it and records that as a value.)"""
+crashes after aborting such a job: the launcher must still end, with the program's status; what
+mpirun did is recorded as a value, launch.py.)"""
 import glob
 import hashlib
 import os
@@ -21,7 +22,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
 from fsi_testlib import Report, Runner, args  # noqa: E402
-from launch import MPIRUN_CRASH, launch, program_crashed  # noqa: E402
+from launch import launch, mpirun_trouble, program_crashed  # noqa: E402
 
 import h5py  # noqa: E402  (Debian python3-h5py)
 
@@ -128,8 +129,7 @@ def refused(tag, source, sets, expect, name):
     """A restart that must fail: non-zero exit, a line containing `expect` and `name`."""
     rc, text, _, hung = launch(r, scene, os.path.join(a.work, tag), common + ["run.end_time=0.75"] + sets,
                                restart=source)
-    rep.value(f"{tag}_mpirun_hung", float(hung))
-    rep.value(f"{tag}_mpirun_crashed", float(MPIRUN_CRASH in text))
+    mpirun_trouble(rep, tag, text, hung)
     line = next((ln for ln in text.splitlines() if expect in ln and name in ln), "")
     print(f"{tag}: exit {rc}: {line.strip()}")
     if not line:

@@ -20,7 +20,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
 from fsi_testlib import Report, Runner, args  # noqa: E402
-from launch import MPIRUN_CRASH, launch, program_crashed  # noqa: E402
+from launch import launch, mpirun_trouble, program_crashed  # noqa: E402
 
 a = args()
 mnt = os.path.join(a.work, "tiny")
@@ -98,8 +98,7 @@ try:
     out = os.path.join(mnt, "run")
     rc, text, secs, hung = launch(r, osc, out, ["run.end_time=2000", "checkpoint.every=50",
                                                 "output.progress_interval=0.5"])
-    rep.value("b_mpirun_hung", float(hung))
-    rep.value("b_mpirun_crashed", float(MPIRUN_CRASH in text))
+    mpirun_trouble(rep, "b", text, hung)
     line = reason_line(text, mnt)
     print(f"(b) exit {rc} after {secs:.1f} s: {line}")
     if not line:
@@ -121,8 +120,7 @@ try:
     out = os.path.join(mnt, "run")
     coupled = r.scene("configs/verification/coupled_poiseuille_block.toml")
     rc, text, secs, hung = launch(r, coupled, out, ["checkpoint.every=5", "run.end_time=0.5"])
-    rep.value("c_mpirun_hung", float(hung))
-    rep.value("c_mpirun_crashed", float(MPIRUN_CRASH in text))
+    mpirun_trouble(rep, "c", text, hung)
     # HDF5 does not pass the system's reason on: its writer says "disk full?" instead
     line = next((ln for ln in text.splitlines() if "checkpoints" in ln and "error" in ln and
                  ("No space left on device" in ln or "disk full" in ln)), "")

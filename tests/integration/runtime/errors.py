@@ -40,7 +40,8 @@ for launch in ("mpmd", "separate"):
     lines = text.splitlines()
     own = [ln for ln in lines if ln.startswith("fsi-solid: error: ")]
     print(f"--- {name}: exit {rc} in {secs:.1f} s\n" + "\n".join(lines[-12:]))
-    rep.check(f"{name}_exit_nonzero", rc, 1, 0, "at_least")
+    # the solid's user-error status, also when mpirun hangs or crashes after the abort
+    rep.check(f"{name}_exit_status_user_error", rc, 1, 0, "equal")
     rep.check(f"{name}_own_message_shown", len(own), 1, 0, "at_least")
     rep.check(f"{name}_each_error_once", max([lines.count(x) for x in own] or [0]), 1, 0, "equal")
     blame = [ln for ln in lines if ln.startswith("fsi run: ") and "(exit status" in ln]
