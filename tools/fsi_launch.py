@@ -270,6 +270,10 @@ class Supervisor:
             first_fail = next((st for st in statuses if st), 0)
         if first_fail:
             prog, reason = self._blame(names)
+            if prog in names and statuses[names.index(prog)] > 0:
+                # separate launches: the status of the program blamed, not of the first launch
+                # that ended (a partner that saw it fail may end first, with the dead-peer status)
+                first_fail = statuses[names.index(prog)]
             self.say(f"fsi run: {prog} failed{': ' + reason if reason else ''} (exit status {first_fail}; see "
                      f"{self.log_path})", logf)
         return first_fail
