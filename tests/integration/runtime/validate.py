@@ -92,6 +92,11 @@ no_dir("int_beyond_32bit", out)
 out, text = refused("memory", tgv, ["GiB", "this machine has"], ["fluid.grid=[100000,100000,100000]",
                                                                   "fluid.length=[1.0,1.0,1.0]"])
 no_dir("memory", out)
+# the solid's particles and bonds, coupled and alone: refused before fsi-solid --check builds the lattice
+for name, rel in (("memory_solid_coupled", "configs/verification/coupled_startup_free_block.toml"),
+                  ("memory_solid_alone", "configs/verification/solid_run.toml")):
+    out, text = refused(name, r.scene(rel), ["GiB", "solid ", "this machine has"], ["solid.spacing=1e-5"])
+    no_dir(name, out)
 
 # verification metrics of no participant
 out, _ = refused("metric_unknown_participant", write("metric_p", osc_text.replace('metric = "mass2.error_max"',
