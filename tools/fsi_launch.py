@@ -89,6 +89,7 @@ class Supervisor:
         # the launcher killed it for that; whether its programs had ended when it ended
         self.children_seen, self.alone_since, self.orphaned, self.ended_alone = [], [], set(), []
         self.signaled = set()  # launches the launcher signalled (stop, grace over)
+        self.orphan_grace, self.drain = ORPHAN_GRACE_S, DRAIN_S  # s (a test may shorten them)
 
     def _on_signal(self, signum, _frame):
         if self.signum is not None:  # a second Ctrl-C: no more grace
@@ -240,7 +241,7 @@ class Supervisor:
                 self._kill_all(signal.SIGKILL)
             if all_ended_at is None and all(p.poll() is not None for p in self.procs):
                 all_ended_at = now
-            if all_ended_at and now - all_ended_at > DRAIN_S:
+            if all_ended_at and now - all_ended_at > self.drain:
                 # every mpirun ended but something of theirs still holds the output open
                 for key in list(sel.get_map().values()):
                     sel.unregister(key.fileobj)
@@ -296,7 +297,7 @@ class Supervisor:
         return found
 
     def _watch_orphans(self, now, running, names, logf):
-        """An mpirun still running ORPHAN_GRACE_S after all of its programs ended is killed."""
+        """An mpirun still running orphan_grace seconds after all of its programs ended is killed."""
         for i, p in enumerate(self.procs):
             if p.poll() is not None or i in self.orphaned:
                 continue
@@ -304,9 +305,9 @@ class Supervisor:
                 self.children_seen[i], self.alone_since[i] = True, None
             elif self.children_seen[i] and self.alone_since[i] is None:
                 self.alone_since[i] = now
-            elif self.alone_since[i] is not None and now - self.alone_since[i] > ORPHAN_GRACE_S:
+            elif self.alone_since[i] is not None and now - self.alone_since[i] > self.orphan_grace:
                 self.orphaned.add(i)
-                self.say(f"fsi run: mpirun of {names[i]} did not exit {ORPHAN_GRACE_S:.0f} s after its programs "
+                self.say(f"fsi run: mpirun of {names[i]} did not exit {self.orphan_grace:.0f} s after its programs "
                          f"ended (an Open MPI teardown hang); killing it", logf)
                 try:
                     os.killpg(p.pid, signal.SIGKILL)

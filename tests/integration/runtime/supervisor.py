@@ -5,9 +5,10 @@ job). Naming by mpirun's rank report is covered by integration_runtime_faults.
 
 Every wait is bounded when mpirun misbehaves after an abnormal exit (fake_mpirun.py, as Open
 MPI's mpirun sometimes crashes or hangs in its PMIx teardown): an mpirun that hangs after its
-programs ended is killed after fsi_launch.ORPHAN_GRACE_S, one that crashes is reported, a
-leftover holder of mpirun's output is cut off after fsi_launch.DRAIN_S, and the exit status and
-message are still the failing program's (from its error line), with no process left behind."""
+programs ended is killed after a grace period (ORPHAN_GRACE_S, shortened here), one that
+crashes is reported, a leftover holder of mpirun's output is cut off (after DRAIN_S, shortened
+here), and the exit status and message are still the failing program's (from its error line),
+with no process left behind."""
 import os
 import signal
 import sys
@@ -49,7 +50,9 @@ def zombie(pid):
 
 
 fake = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "fake_mpirun.py")]
-bound = {"hang": fsi_launch.ORPHAN_GRACE_S + 4.0, "segv": 4.0, "segv_early": 4.0, "holder": fsi_launch.DRAIN_S + 4.0}
+# the launcher's grace periods (10 s and 5 s) shortened to keep the test short
+GRACE, DRAIN = 3.0, 2.0
+bound = {"hang": GRACE + 4.0, "segv": 4.0, "segv_early": 4.0, "holder": DRAIN + 4.0}
 # mode, program status, program lines, expected exit status, expected message parts
 CASES = (
     ("hang", 1, ["fsi-fake: error: fsi-fake.dt = 0.01 s exceeds the stable limit"], 1,
@@ -68,6 +71,7 @@ for n, (mode, status, lines, want, needles) in enumerate(CASES):
     open(log, "w").close()
     t0 = time.time()
     sup = Supervisor(log, ENV, [("fsi-fake", 1)])
+    sup.orphan_grace, sup.drain = GRACE, DRAIN
     rc = sup.run([fake + [mode, str(status), *lines]], ["the MPMD launch"])
     elapsed = time.time() - t0
     text = open(log).read()
