@@ -14,12 +14,18 @@ TOKEN=tok-$$
 SERVER_PID=
 cleanup() {
   # Our own children only, by pid: leftover launches (after a failure or a ctest timeout),
-  # then ompi-server.
-  local f
+  # then ompi-server; SIGKILL after 5 s (Open MPI's mpirun can hang in its teardown after an
+  # abnormal exit and then ignores SIGTERM), so the wait below is bounded.
+  local f pids=()
   for f in "$DIR"/*.pid; do
-    [ -f "$f" ] && [ ! -f "${f%.pid}.end" ] && kill "$(cat "$f")" 2>/dev/null
+    [ -f "$f" ] && [ ! -f "${f%.pid}.end" ] && pids+=("$(cat "$f")")
   done
-  [ -n "$SERVER_PID" ] && kill "$SERVER_PID" 2>/dev/null
+  [ -n "$SERVER_PID" ] && pids+=("$SERVER_PID")
+  if [ ${#pids[@]} -gt 0 ]; then
+    kill "${pids[@]}" 2>/dev/null
+    for _ in $(seq 50); do kill -0 "${pids[@]}" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL "${pids[@]}" 2>/dev/null
+  fi
   wait 2>/dev/null
   [ -n "${KEEP:-}" ] || rm -rf "$DIR"
 }
@@ -64,7 +70,7 @@ endt() { cat "$DIR/$1.end"; }
 
 case "$CASE" in
   mpmd)
-    $MPIRUN --oversubscribe -np 1 $COUPLER --fsi-endpoint=$EP --implicit --vary=0 \
+    timeout -k 5 40 $MPIRUN --oversubscribe -np 1 $COUPLER --fsi-endpoint=$EP --implicit --vary=0 \
       --checkpoint-dir=$DIR : -np 1 $ECHO --fsi-name=a --mode=replicated \
       : -np 2 $ECHO --fsi-name=b --mode=by-id --points=12 > "$DIR/all.out" 2>&1
     status=$?
@@ -86,10 +92,12 @@ case "$CASE" in
   kill_participant_mpmd|kill_coupler_mpmd)
     if [ "$CASE" = kill_coupler_mpmd ]; then CDIE=--die-at-window=3; BDIE=; else CDIE=; BDIE=--die-at-window=3; fi
     t0=$(now)
-    timeout 30 $MPIRUN --oversubscribe -np 1 $COUPLER --fsi-endpoint=$EP --windows=100000 $CDIE \
+    timeout -k 5 30 $MPIRUN --oversubscribe -np 1 $COUPLER --fsi-endpoint=$EP --windows=100000 $CDIE \
       : -np 1 $ECHO --fsi-name=a : -np 2 $ECHO --fsi-name=b $BDIE > "$DIR/all.out" 2>&1
     status=$?
     t1=$(now)
+    # (a hang ends by the timeout: 124, or 137 after -k, which is also mpirun's status for a rank
+    # killed by SIGKILL; the 10 s limit below tells them apart)
     [ $status -ne 0 ] && [ $status -ne 124 ] || fail "mpirun exited $status (expected a failure, not a hang)"
     within "$t0" "$t1" 10 || fail "took more than 10 s"
     grep -qi "signal 9\|killed\|died or hangs\|process ended" "$DIR/all.out" || fail "no clear message"
@@ -159,7 +167,7 @@ case "$CASE" in
         fail "bad peer '$what' was not rejected"
     done
     # A real participant with the wrong token is refused and exits non-zero.
-    timeout 20 $(MS) -np 1 $ECHO --fsi-endpoint=$EP --fsi-token=wrong --fsi-name=a > "$DIR/wrong.out" 2>&1 &&
+    timeout -k 5 20 $(MS) -np 1 $ECHO --fsi-endpoint=$EP --fsi-token=wrong --fsi-name=a > "$DIR/wrong.out" 2>&1 &&
       fail "participant with a wrong token exited 0"
     grep -q "refused" "$DIR/wrong.out" || fail "no 'refused' message for the wrong token"
     # The run continues: a valid participant registers and the run completes.
@@ -170,7 +178,7 @@ case "$CASE" in
     ;;
   standalone)
     # No coupler and no endpoint: the participant runs on its own and says so.
-    env -u FSI_ENDPOINT $MPIRUN --oversubscribe -np 2 $ECHO --fsi-name=a > "$DIR/all.out" 2>&1 ||
+    env -u FSI_ENDPOINT timeout -k 5 30 $MPIRUN --oversubscribe -np 2 $ECHO --fsi-name=a > "$DIR/all.out" 2>&1 ||
       fail "standalone participant exited non-zero"
     grep -q "standalone" "$DIR/all.out" || fail "participant did not report standalone mode"
     ;;
