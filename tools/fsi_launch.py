@@ -10,7 +10,7 @@ import sys
 import time
 
 STOP_GRACE_S = 5.0  # SIGTERM to SIGKILL when stopping the job
-FAIL_GRACE_S = 15.0  # after the first failure, how long the others get to end by themselves
+FAIL_GRACE_S = 15.0  # after the first failure (an exit or an error line), how long the rest may take to end
 # Open MPI's mpirun sometimes crashes or hangs (PMIx teardown) after its programs ended abnormally:
 # one whose programs are all gone is killed after this long, and its status comes from the output
 ORPHAN_GRACE_S = 10.0
@@ -89,7 +89,9 @@ class Supervisor:
         # the launcher killed it for that; whether its programs had ended when it ended
         self.children_seen, self.alone_since, self.orphaned, self.ended_alone = [], [], set(), []
         self.signaled = set()  # launches the launcher signalled (stop, grace over)
-        self.orphan_grace, self.drain = ORPHAN_GRACE_S, DRAIN_S  # s (a test may shorten them)
+        self.fail_killed = False  # the job outlived the grace after its first failure
+        # s (a test may shorten them)
+        self.orphan_grace, self.drain, self.fail_grace = ORPHAN_GRACE_S, DRAIN_S, FAIL_GRACE_S
 
     def _on_signal(self, signum, _frame):
         if self.signum is not None:  # a second Ctrl-C: no more grace
@@ -190,7 +192,7 @@ class Supervisor:
             sel.register(p.stdout, selectors.EVENT_READ, i)
         open_streams, t0 = len(self.procs), time.time()
         first_fail, failed_at, stop_at, started = 0, None, None, self.start_marker is None
-        all_ended_at, seen = None, b""
+        all_ended_at, error_at, seen = None, None, b""
         while open_streams:
             for key, _ in sel.select(timeout=0.2):
                 try:
@@ -235,7 +237,15 @@ class Supervisor:
                         self._reap_group(p.pid)  # mpirun crashed under its programs: end them
                 if rc not in (None, 0) and not first_fail:
                     first_fail, failed_at, self.failed_launch = rc, now, i
-            if failed_at and now - failed_at > FAIL_GRACE_S:
+            # a program that printed its error ends at once; the job follows within the grace (a
+            # rank stuck in its teardown under a hung mpirun would otherwise keep it forever)
+            if self.first_error is not None and error_at is None:
+                error_at = now
+            if failed_at and now - failed_at > self.fail_grace or error_at and now - error_at > self.fail_grace:
+                if not self.fail_killed:
+                    self.fail_killed = True
+                    self.say(f"fsi run: the job did not end within {self.fail_grace:.0f} s of the first failure; "
+                             f"killing what is left of it", logf)
                 self._kill_all(signal.SIGKILL)
             if stop_at and now - stop_at > STOP_GRACE_S:
                 self._kill_all(signal.SIGKILL)
@@ -321,9 +331,11 @@ class Supervisor:
         the programs were seen running, had all ended and none reported a failure, else the
         internal-error status (nothing is known)."""
         rc = p.returncode
-        if (rc >= 0 or i in self.signaled) and i not in self.orphaned:
-            return rc if rc >= 0 else 0  # killed here: its status is the one the launcher reports
-        if i not in self.orphaned:
+        if rc >= 0 and i not in self.orphaned:
+            return rc
+        if i in self.signaled and not self.fail_killed and i not in self.orphaned:
+            return 0  # stopped here (the start timeout): the launcher reports the status
+        if i not in self.orphaned and i not in self.signaled:
             self.say(f"fsi run: mpirun of {names[i]} ended by {signal.Signals(-rc).name} "
                      f"{'after its programs ended' if self.ended_alone[i] else 'while its programs ran'}; "
                      f"their exit status is taken from their output", logf)
@@ -331,8 +343,8 @@ class Supervisor:
             return STATUS_OF_KIND[ERROR_RE.match(self.first_error.encode()).group(2).decode()]
         if self.peer_failure:
             return STATUS_OF_KIND["peer failure"]
-        if i in self.orphaned or (self.ended_alone[i] and self.children_seen[i]):
-            return 0  # its programs ran, ended and reported no failure
+        if i in self.orphaned or (self.ended_alone[i] and self.children_seen[i]) or i in self.signaled:
+            return 0  # its programs ran and ended (or were stopped after another's failure) reporting none
         return STATUS_OF_KIND["internal error"]
 
     def _reap_group(self, sid):

@@ -22,6 +22,17 @@ std::string seconds(double t) {
   s << t;
   return s.str();
 }
+
+// The word run_program (program_args.cpp) prints for an exit status: the launcher reads the
+// status back from it when mpirun loses it (tools/fsi_launch.py, STATUS_OF_KIND).
+const char* status_word(int status) {
+  switch (static_cast<ExitStatus>(status)) {
+    case ExitStatus::BlowUp: return "blow-up";
+    case ExitStatus::DeadPeer: return "peer failure";
+    case ExitStatus::Internal: return "internal error";
+    default: return "error";
+  }
+}
 }  // namespace
 
 SubstepPlan plan_substeps(double span, double stable_dt, double max_dt) {
@@ -149,7 +160,7 @@ int run_participant(const ProgramArgs& args, const config::Scene& scene, const P
     // MPI_Finalize (the session's destructor) waits for every program of an MPMD job: say why first
     if (status != exit_code(ExitStatus::Ok)) {
       std::fflush(stdout);
-      std::fprintf(stderr, "%s: error: %s\n", args.program.c_str(), error.c_str());
+      std::fprintf(stderr, "%s: %s: %s\n", args.program.c_str(), status_word(status), error.c_str());
       std::fflush(stderr);
     }
     return status;
@@ -157,7 +168,8 @@ int run_participant(const ProgramArgs& args, const config::Scene& scene, const P
     exit_without_finalize(args.program + " " + spec.name + ": peer failure: " + e.what(),
                           exit_code(ExitStatus::DeadPeer));
   } catch (const ServeAbort& e) {
-    exit_without_finalize(args.program + ": error: " + e.what(), exit_code(e.status));
+    exit_without_finalize(args.program + ": " + status_word(exit_code(e.status)) + ": " + e.what(),
+                          exit_code(e.status));
   } catch (const UserError& e) {
     exit_without_finalize(args.program + ": error: " + e.what(), exit_code(ExitStatus::UserError));
   }

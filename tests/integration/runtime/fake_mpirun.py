@@ -7,7 +7,8 @@ the LINEs and exits with STATUS, forwards its output, then, by MODE:
   hang         never exits (and ignores SIGTERM);
   segv         dies by SIGSEGV;
   segv_early   dies by SIGSEGV while the program still runs (the program sleeps instead of exiting);
-  holder       exits with STATUS, leaving a process that keeps mpirun's output open."""
+  holder       exits with STATUS, leaving a process that keeps mpirun's output open;
+  stuck        never exits, and a second "rank" (ignoring SIGTERM) stays stuck in its teardown."""
 import os
 import signal
 import subprocess
@@ -19,11 +20,14 @@ body = "".join(f"print({ln!r}, flush=True)\n" for ln in lines)
 # a program runs a little while (the launcher sees it), then ends with STATUS
 body += "import time; time.sleep(300 if %r == 'segv_early' else 0.6)\n" % mode + f"raise SystemExit({status})\n"
 prog = subprocess.Popen([sys.executable, "-c", body], process_group=0)
+if mode == "stuck":
+    subprocess.Popen([sys.executable, "-c", "import signal, time; signal.signal(signal.SIGTERM, signal.SIG_IGN); "
+                      "time.sleep(300)"], process_group=0)
 if mode == "segv_early":
     time.sleep(1.0)
     os.kill(os.getpid(), signal.SIGSEGV)
 prog.wait()
-if mode == "hang":
+if mode in ("hang", "stuck"):
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
     while True:
         time.sleep(1)

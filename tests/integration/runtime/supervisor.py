@@ -5,8 +5,8 @@ job). Naming by mpirun's rank report is covered by integration_runtime_faults.
 
 Every wait is bounded when mpirun misbehaves after an abnormal exit (fake_mpirun.py, as Open
 MPI's mpirun sometimes crashes or hangs in its PMIx teardown): an mpirun that hangs after its
-programs ended is killed after a grace period (ORPHAN_GRACE_S, shortened here), one that
-crashes is reported, a leftover holder of mpirun's output is cut off (after DRAIN_S, shortened
+programs ended is killed after a grace period (ORPHAN_GRACE_S, shortened here), a job that
+outlives its first error line by FAIL_GRACE_S (shortened) is killed, one that crashes is reported, a leftover holder of mpirun's output is cut off (after DRAIN_S, shortened
 here), and the exit status and message are still the failing program's (from its error line),
 with no process left behind."""
 import os
@@ -51,8 +51,8 @@ def zombie(pid):
 
 fake = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "fake_mpirun.py")]
 # the launcher's grace periods (10 s and 5 s) shortened to keep the test short
-GRACE, DRAIN = 3.0, 2.0
-bound = {"hang": GRACE + 4.0, "segv": 4.0, "segv_early": 4.0, "holder": DRAIN + 4.0}
+GRACE, DRAIN, FAIL = 2.0, 2.0, 5.0  # as in the launcher: the orphan grace ends first
+bound = {"hang": GRACE + 4.0, "segv": 4.0, "segv_early": 4.0, "holder": DRAIN + 4.0, "stuck": FAIL + 4.0}
 # mode, program status, program lines, expected exit status, expected message parts
 CASES = (
     ("hang", 1, ["fsi-fake: error: fsi-fake.dt = 0.01 s exceeds the stable limit"], 1,
@@ -64,6 +64,8 @@ CASES = (
     ("segv", 0, ["fsi-fake: done"], 0, ["ended by SIGSEGV after its programs ended"]),
     ("segv_early", 0, ["fsi-fake: computing"], 5, ["ended by SIGSEGV while its programs ran", "exit status 5"]),
     ("holder", 1, ["fsi-fake: error: bad key"], 1, ["fsi run: fsi-fake failed: error: bad key"]),
+    ("stuck", 3, ["fsi-fake: blow-up: NaN"], 3, ["did not end within 5 s of the first failure",
+                                                   "fsi run: fsi-fake failed: blow-up: NaN"]),
 )
 for n, (mode, status, lines, want, needles) in enumerate(CASES):
     key = f"{mode}_{n}"
@@ -71,7 +73,7 @@ for n, (mode, status, lines, want, needles) in enumerate(CASES):
     open(log, "w").close()
     t0 = time.time()
     sup = Supervisor(log, ENV, [("fsi-fake", 1)])
-    sup.orphan_grace, sup.drain = GRACE, DRAIN
+    sup.orphan_grace, sup.drain, sup.fail_grace = GRACE, DRAIN, FAIL
     rc = sup.run([fake + [mode, str(status), *lines]], ["the MPMD launch"])
     elapsed = time.time() - t0
     text = open(log).read()
@@ -80,7 +82,13 @@ for n, (mode, status, lines, want, needles) in enumerate(CASES):
     rep.check(f"{key}_bounded_s", elapsed, bound[mode], 0, "at_most")
     for i, needle in enumerate(needles):
         rep.check(f"{key}_says_{i}", 1.0 if needle in text else 0.0, 1.0, 0, "equal")
-    left = [pid for pid in fsi_launch.session_pids({p.pid for p in sup.procs}) if not zombie(pid)]
+    # a process SIGKILLed at the end takes a moment to die
+    left = []
+    for _ in range(20):
+        left = [pid for pid in fsi_launch.session_pids({p.pid for p in sup.procs}) if not zombie(pid)]
+        if not left:
+            break
+        time.sleep(0.1)
     rep.check(f"{key}_nothing_left", len(left), 0, 0, "equal")
     for pid in left:
         os.kill(pid, signal.SIGKILL)
