@@ -107,6 +107,12 @@ BondPass compute_bond_forces(SolidModel& m, bool breaking) {
   return finish_pass(m, breaking ? bond_loop<true>(m, nullptr, m.n_own) : bond_loop<false>(m, nullptr, m.n_own));
 }
 
+BondPass compute_bond_forces(SolidModel& m, bool breaking, std::span<const std::int32_t> rows) {
+  const auto n = std::int32_t(rows.size());
+  if (n == 0) return {};
+  return finish_pass(m, breaking ? bond_loop<true>(m, rows.data(), n) : bond_loop<false>(m, rows.data(), n));
+}
+
 BondPass compute_bond_forces(SolidModel& m) { return compute_bond_forces(m, m.params.breaking); }
 
 }  // namespace fsi::solid

@@ -124,10 +124,13 @@ void run(const Args& args, MPI_Comm comm) {
   if (const auto* qs = dynamic_cast<const QuasiStatic*>(integrator.get())) {
     const auto& st = qs->stats();
     const auto eroded = model.global_eroded_particles();
+    const auto fragments = model.global_fragment_particles();
     if (rank == 0)
       std::cout << "fsi-solid: quasi-static: " << st.windows << " windows, " << st.solves << " solves, " << st.skipped
                 << " skipped, " << st.passes_total << " bond passes, break-cap hits " << st.break_cap_hits
-                << ", eroded " << eroded << " particles (" << double(eroded) * model.volume << " m^3)\n";
+                << ", eroded " << eroded << " particles (" << double(eroded) * model.volume << " m^3), "
+                << fragments << " particles stepped dynamically as fragments (" << st.fragment_steps_total
+                << " substeps)\n";
   }
 }
 }  // namespace

@@ -11,7 +11,7 @@ bool sweep(SolidModel& m, std::vector<double>& label, bool forward) {
   const std::int32_t n = m.n_own;
   for (std::int32_t k = 0; k < n; ++k) {
     const auto i = std::size_t(forward ? k : n - 1 - k);
-    if (label[i] != 0.0 || m.motion[i] == Motion::Eroded) continue;
+    if (label[i] != 0.0 || m.motion[i] == Motion::Eroded || m.motion[i] == Motion::Fragment) continue;
     for (auto b = std::size_t(m.bonds.row[i]); b < std::size_t(m.bonds.row[i + 1]); ++b)
       if (m.bonds.w[b] != 0.0f && label[std::size_t(m.bonds.nbr[b])] != 0.0) {
         label[i] = 1.0;
@@ -23,7 +23,7 @@ bool sweep(SolidModel& m, std::vector<double>& label, bool forward) {
 }
 }  // namespace
 
-Erosion erode_fragments(SolidModel& m, std::vector<double>& label) {
+CutFree cut_free_fragments(SolidModel& m, std::vector<double>& label, bool dynamic) {
   const auto no = std::size_t(m.n_own);
   label.assign(std::size_t(m.n_local), 0.0);
   for (std::size_t i = 0; i < no; ++i)
@@ -43,13 +43,17 @@ Erosion erode_fragments(SolidModel& m, std::vector<double>& label) {
   }
   std::int64_t local = 0;
   for (std::size_t i = 0; i < no; ++i) {
-    if (label[i] != 0.0 || m.motion[i] == Motion::Eroded) continue;
+    if (label[i] != 0.0 || m.motion[i] == Motion::Eroded || m.motion[i] == Motion::Fragment) continue;
+    ++local;
+    if (dynamic) {
+      m.motion[i] = Motion::Fragment;
+      continue;
+    }
     m.motion[i] = Motion::Eroded;
     m.marker_allowed[i] = 0;
     m.vx[i] = m.vy[i] = m.vz[i] = 0.0;
-    ++local;
   }
-  Erosion e;
+  CutFree e;
   MPI_Allreduce(&local, &e.particles, 1, MPI_INT64_T, MPI_SUM, m.comm);
   e.volume = double(e.particles) * m.volume;
   if (e.particles > 0) ++m.bond_epoch;  // markers and preconditioners are rebuilt

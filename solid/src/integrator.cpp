@@ -68,6 +68,7 @@ void VelocityVerlet::step(double h) {
   for (std::size_t i = 0; i < n; ++i) {
     switch (m.motion[i]) {
       case Motion::Free:
+      case Motion::Fragment:  // (quasi-static mode only) moves like a free particle
         vx[i] = vx[i] * damp1 + hh * inv_rho * (m.fx[i] + m.ex[i]);
         vy[i] = vy[i] * damp1 + hh * inv_rho * (m.fy[i] + m.ey[i]);
         vz[i] = vz[i] * damp1 + hh * inv_rho * (m.fz[i] + m.ez[i]);
@@ -90,7 +91,7 @@ void VelocityVerlet::step(double h) {
   compute_forces();
   timers_.integrate.start();
   for (std::size_t i = 0; i < n; ++i) {
-    if (m.motion[i] != Motion::Free) continue;
+    if (m.motion[i] != Motion::Free && m.motion[i] != Motion::Fragment) continue;
     vx[i] = (vx[i] + hh * inv_rho * (m.fx[i] + m.ex[i])) * damp2;
     vy[i] = (vy[i] + hh * inv_rho * (m.fy[i] + m.ey[i])) * damp2;
     vz[i] = (vz[i] + hh * inv_rho * (m.fz[i] + m.ez[i])) * damp2;

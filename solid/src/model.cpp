@@ -273,10 +273,15 @@ std::int64_t SolidModel::global_broken_bonds() const {
 }  // namespace fsi::solid
 
 namespace fsi::solid {
-std::int64_t SolidModel::global_eroded_particles() const {
+namespace {
+std::int64_t global_count(const std::vector<Motion>& motion, Motion kind, MPI_Comm comm) {
   std::int64_t n = 0, g = 0;
-  for (auto mo : motion) n += mo == Motion::Eroded ? 1 : 0;
+  for (auto mo : motion) n += mo == kind ? 1 : 0;
   MPI_Allreduce(&n, &g, 1, MPI_INT64_T, MPI_SUM, comm);
   return g;
 }
+}  // namespace
+
+std::int64_t SolidModel::global_eroded_particles() const { return global_count(motion, Motion::Eroded, comm); }
+std::int64_t SolidModel::global_fragment_particles() const { return global_count(motion, Motion::Fragment, comm); }
 }  // namespace fsi::solid

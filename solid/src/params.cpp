@@ -37,6 +37,8 @@ SolidParams params_from_scene(const config::Scene& scene) {
   p.qs.tolerance = q.real("tolerance");
   p.qs.max_iterations = int(q.integer("max_iterations"));
   p.qs.break_iterations = int(q.integer("break_iterations"));
+  p.qs.fragments = q.string("fragments") == "dynamic" ? QuasiStaticParams::Fragments::Dynamic
+                                                       : QuasiStaticParams::Fragments::Remove;
   p.geometry = geometry_from_tables(t.tables("shape"), t.real("spacing"));
   p.regions = regions_from_tables(t.tables("region"));
   for (const auto& w : t.tables("wall")) {

@@ -1,5 +1,6 @@
 #include "fsi/solid/quasi_static.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -18,6 +19,8 @@ QuasiStatic::QuasiStatic(SolidModel& model)
   y_prev_.assign(no, 0.0);
   z_prev_.assign(no, 0.0);
   label_.assign(std::size_t(m_.n_local), 0.0);
+  frag_rows_.reserve(no);
+  stepped_.assign(no, 0);
   int anchors = 0, moves = 0;
   for (std::size_t i = 0; i < no; ++i) {
     anchors += m_.motion[i] == Motion::Clamped || m_.motion[i] == Motion::Prescribed;
@@ -92,18 +95,86 @@ void QuasiStatic::fail_unconverged() const {
   throw UserError(msg.str());
 }
 
+void QuasiStatic::collect_fragments() {
+  frag_rows_.clear();
+  for (std::int32_t i = 0; i < m_.n_own; ++i)
+    if (m_.motion[std::size_t(i)] == Motion::Fragment) frag_rows_.push_back(i);
+  const auto local = std::int64_t(frag_rows_.size());
+  MPI_Allreduce(&local, &stats_.fragment_particles, 1, MPI_INT64_T, MPI_SUM, m_.comm);
+}
+
+void QuasiStatic::fragment_forces() {
+  if (m_.nranks > 1) m_.exchange_positions();
+  const BondPass p = compute_bond_forces(m_, m_.params.breaking, frag_rows_);
+  stats_.broken_last += p.newly_broken;  // this rank's; summed at the window end
+}
+
+void QuasiStatic::step_fragments(double span) {
+  std::fill(stepped_.begin(), stepped_.end(), std::uint8_t(0));
+  if (stats_.fragment_particles == 0) return;
+  timers_.fragment_steps.start();
+  const long k = std::max(1L, long(std::ceil(span / m_.dt * (1.0 - 1e-12))));
+  const double h = span / double(k), hh = 0.5 * h;
+  const double inv_rho = 1.0 / m_.material.density;
+  const double damp1 = 1.0 - m_.params.damping * hh, damp2 = 1.0 / (1.0 + m_.params.damping * hh);
+  fragment_forces();
+  for (long s = 0; s < k; ++s) {
+    for (const std::int32_t r : frag_rows_) {
+      const auto i = std::size_t(r);
+      m_.vx[i] = m_.vx[i] * damp1 + hh * inv_rho * (m_.fx[i] + m_.ex[i]);
+      m_.vy[i] = m_.vy[i] * damp1 + hh * inv_rho * (m_.fy[i] + m_.ey[i]);
+      m_.vz[i] = m_.vz[i] * damp1 + hh * inv_rho * (m_.fz[i] + m_.ez[i]);
+      m_.x[i] += h * m_.vx[i];
+      m_.y[i] += h * m_.vy[i];
+      m_.z[i] += h * m_.vz[i];
+    }
+    fragment_forces();
+    for (const std::int32_t r : frag_rows_) {
+      const auto i = std::size_t(r);
+      m_.vx[i] = (m_.vx[i] + hh * inv_rho * (m_.fx[i] + m_.ex[i])) * damp2;
+      m_.vy[i] = (m_.vy[i] + hh * inv_rho * (m_.fy[i] + m_.ey[i])) * damp2;
+      m_.vz[i] = (m_.vz[i] + hh * inv_rho * (m_.fz[i] + m_.ez[i])) * damp2;
+    }
+  }
+  // Guard (the dynamic mode's criterion, once per window).
+  double vmax2 = 0.0;
+  bool finite = true;
+  for (const std::int32_t r : frag_rows_) {
+    const auto i = std::size_t(r);
+    stepped_[i] = 1;
+    const double v2 = m_.vx[i] * m_.vx[i] + m_.vy[i] * m_.vy[i] + m_.vz[i] * m_.vz[i];
+    finite = finite && std::isfinite(v2) && std::isfinite(m_.x[i] + m_.y[i] + m_.z[i]);
+    vmax2 = std::max(vmax2, v2);
+  }
+  const double lim = m_.params.blowup_velocity * m_.params.spacing / h;
+  int bad = (!finite || vmax2 > lim * lim) ? 1 : 0, any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, m_.comm);
+  timers_.fragment_steps.stop();
+  stats_.fragment_steps_last = k;
+  stats_.fragment_steps_total += k;
+  if (!any) return;
+  std::ostringstream msg;
+  msg << "solid blew up stepping the fragments at t = " << m_.time << " s (solid.quasi_static.fragments = "
+      << "\"dynamic\"): " << (bad ? (finite ? "a fragment moves more than solid.blowup_velocity lattice spacings per step"
+                                             : "non-finite velocity or position")
+                                   : "detected on another rank")
+      << "; substep " << h << " s";
+  throw BlowUpError(msg.str());
+}
+
 long QuasiStatic::advance(double t1) {
   const double span = t1 - m_.time;
   if (span <= 0.0) return 0;
   const std::size_t no = std::size_t(m_.n_own);
   ++stats_.windows;
-  stats_.passes_last = stats_.outer_last = stats_.break_rounds_last = 0;
+  stats_.passes_last = stats_.outer_last = stats_.break_rounds_last = stats_.fragment_steps_last = 0;
   stats_.broken_last = 0;
-  if (load_unchanged()) {
+  collect_fragments();
+  if (load_unchanged()) {  // the body's load: fragments (no bond to it) are stepped all the same
     ++stats_.skipped;
-    std::fill(m_.vx.begin(), m_.vx.end(), 0.0);
-    std::fill(m_.vy.begin(), m_.vy.end(), 0.0);
-    std::fill(m_.vz.begin(), m_.vz.end(), 0.0);
+    step_fragments(span);
+    for (std::size_t i = 0; i < no; ++i)
+      if (!stepped_[i]) m_.vx[i] = m_.vy[i] = m_.vz[i] = 0.0;
     m_.time = t1;
     ++m_.step;
     return 0;
@@ -117,6 +188,10 @@ long QuasiStatic::advance(double t1) {
       m_.y[i] += m_.pvy[i] * span;
       m_.z[i] += m_.pvz[i] * span;
     }
+  step_fragments(span);
+  std::int64_t fragment_broken = stats_.broken_last;  // this rank's
+  MPI_Allreduce(MPI_IN_PLACE, &fragment_broken, 1, MPI_INT64_T, MPI_SUM, m_.comm);
+  stats_.broken_last = fragment_broken;
   // Solve, break, re-solve. A solve that does not converge while bonds beyond s0 remain (the
   // damaged body cannot carry the load as it is) is followed by the break pass all the same;
   // only a state in which nothing more breaks must be an equilibrium.
@@ -137,10 +212,15 @@ long QuasiStatic::advance(double t1) {
     }
     stats_.broken_last += broken;
     timers_.fragments.start();
-    const Erosion e = erode_fragments(m_, label_);
+    const bool dynamic = m_.params.qs.fragments == QuasiStaticParams::Fragments::Dynamic;
+    const CutFree e = cut_free_fragments(m_, label_, dynamic);
     timers_.fragments.stop();
-    stats_.eroded_particles += e.particles;
-    stats_.eroded_volume += e.volume;
+    if (!dynamic) {
+      stats_.eroded_particles += e.particles;
+      stats_.eroded_volume += e.volume;
+    } else {
+      stats_.fragment_particles += e.particles;
+    }
     if (++stats_.break_rounds_last >= m_.params.qs.break_iterations) {
       ++stats_.break_cap_hits;  // bonds beyond s0 may remain: the next window continues
       m_.solved_broke_checked = false;
@@ -154,7 +234,10 @@ long QuasiStatic::advance(double t1) {
   m_.solved = true;
   const double inv = 1.0 / span;
   for (std::size_t i = 0; i < no; ++i) {
-    const bool moving = m_.motion[i] == Motion::Free || m_.motion[i] == Motion::Prescribed;
+    if (stepped_[i]) continue;  // a fragment's Verlet velocity at t1
+    // Free, prescribed, and fragments cut free in this window (their start velocity).
+    const bool moving = m_.motion[i] == Motion::Free || m_.motion[i] == Motion::Prescribed ||
+                        m_.motion[i] == Motion::Fragment;
     m_.vx[i] = moving ? (m_.x[i] - x_prev_[i]) * inv : 0.0;
     m_.vy[i] = moving ? (m_.y[i] - y_prev_[i]) * inv : 0.0;
     m_.vz[i] = moving ? (m_.z[i] - z_prev_[i]) * inv : 0.0;

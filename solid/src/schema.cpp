@@ -109,8 +109,11 @@ const config::Schema& solid_schema() {
                                                      "changed by less (relative) is not re-solved",
                  0.0, 0.1, {}, true},
                 {"max_iterations", Type::Int, "20000", "", "bond passes per equilibrium solve before giving up", 1},
-                {"break_iterations", Type::Int, "100", "", "break + re-equilibrate rounds per window (cap); particles "
-                                                             "cut free from the clamp are eroded", 1}}};
+                {"break_iterations", Type::Int, "100", "", "break + re-equilibrate rounds per window (cap)", 1},
+                {"fragments", Type::String, "\"remove\"", "", "particles and clusters cut free from the clamp: remove "
+                                                               "(eroded: counted, no markers) or dynamic (damped velocity "
+                                                               "Verlet within each window, solid.damping; markers kept)",
+                 {}, {}, {"remove", "dynamic"}}}};
     return config::Schema{solid, qs, shape, region, wall};
   }();
   return schema;

@@ -1,5 +1,7 @@
 add_executable(test_solid_unit ${PROJECT_SOURCE_DIR}/tests/lib/mpi_gtest_main.cpp test_lattice.cpp test_material.cpp test_dynamics.cpp test_markers.cpp test_solver.cpp test_quasi_static.cpp test_porous.cpp test_medium_diagnostics.cpp)
 target_link_libraries(test_solid_unit PRIVATE fsi_solid GTest::gtest)
+target_compile_definitions(test_solid_unit
+                           PRIVATE FSI_QS_FRAGMENTS_SCENE="${PROJECT_SOURCE_DIR}/configs/verification/solid_qs_fragments.toml")
 set(solid_mpi_env OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo OMPI_ALLOW_RUN_AS_ROOT=1
     OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
 # Separate working folders: the checkpoint test writes a file, and ctest -j may run both at once.

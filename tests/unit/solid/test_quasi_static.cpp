@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "fsi/error.hpp"
 #include "fsi/solid/checkpoint.hpp"
@@ -124,6 +126,56 @@ TEST(SolidQuasiStatic, CheckpointRestartIsBitwise) {
     ASSERT_EQ(a.x[i], b.x[i]);
     ASSERT_EQ(a.vx[i], b.vx[i]);
     ASSERT_EQ(a.motion[i], b.motion[i]);
+  }
+}
+
+// fragments = "dynamic": block B of solid_qs_fragments.toml, joined to the clamped block A by a
+// 2 x 2 neck and pulled off, is stepped, not eroded; a repeated window after a restore and a checkpoint restart
+// reproduce it bit for bit.
+TEST(SolidQuasiStatic, DynamicFragmentsMoveAndRepeatBitwise) {
+  std::ifstream in(FSI_QS_FRAGMENTS_SCENE);  // configs/verification/solid_qs_fragments.toml
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  const auto set = qs_settings({"solid.quasi_static.fragments=dynamic"});
+  SolidSolver s(test::params_from_text(text, set), MPI_COMM_WORLD);
+  auto& qs = dynamic_cast<QuasiStatic&>(s.integrator());
+  SolidModel& m = s.model();
+  s.advance(1e-4);
+  ASSERT_GE(m.global_fragment_particles(), 216) << "block B (6 x 6 x 6) should be cut free";
+  EXPECT_EQ(m.global_eroded_particles(), 0);
+  EXPECT_EQ(qs.stats().fragment_particles, m.global_fragment_particles());
+  const std::filesystem::path file = "solid_unit_qs_fragment_checkpoint.bin";
+  write_checkpoint(m, file);
+  SolidSolver::State st;
+  s.save_state(st);
+  const auto x0 = m.x;
+  s.advance(1.1e-4);
+  EXPECT_GT(qs.stats().fragment_steps_last, 0);
+  EXPECT_EQ(qs.stats().skipped, 1) << "the body's load is unchanged: its solve is skipped, the fragment stepped";
+  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
+    if (m.motion[i] == Motion::Fragment && m.X0[i] > 0.009) {
+      EXPECT_GT(m.x[i] - x0[i], 0.0);  // pulled in +x
+    }
+    if (m.motion[i] == Motion::Free) {
+      EXPECT_EQ(m.x[i], x0[i]);
+    }
+  }
+  const auto x1 = m.x;
+  const auto v1 = m.vx;
+  s.restore_state(st);
+  s.advance(1.1e-4);
+  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
+    ASSERT_EQ(m.x[i], x1[i]);
+    ASSERT_EQ(m.vx[i], v1[i]);
+  }
+  SolidModel b(test::params_from_text(text, set), MPI_COMM_WORLD);
+  read_checkpoint(b, file);
+  QuasiStatic qb(b);
+  qb.advance(1.1e-4);
+  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
+    ASSERT_EQ(b.x[i], x1[i]);
+    ASSERT_EQ(b.vx[i], v1[i]);
+    ASSERT_EQ(b.motion[i], m.motion[i]);
   }
 }
 

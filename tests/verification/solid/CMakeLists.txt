@@ -54,5 +54,10 @@ solid_verify(qs_equilibrium TEST solid_qs_block_np2 SCENE qs_block NP 2 TIMEOUT 
 solid_verify(qs_equilibrium TEST solid_qs_block_np3 SCENE qs_block NP 3 TIMEOUT 180)
 solid_verify(qs_fragments TEST solid_qs_fragments SCENE qs_fragments TIMEOUT 60)
 solid_verify(qs_fragments TEST solid_qs_fragments_np3 SCENE qs_fragments NP 3 TIMEOUT 90)
+# The same cut handed to dynamic stepping: nothing removed, the fragments move under their load.
+solid_verify(qs_fragments TEST solid_qs_fragments_dynamic SCENE qs_fragments TIMEOUT 60
+             ARGS --set solid.quasi_static.fragments=dynamic)
+solid_verify(qs_fragments TEST solid_qs_fragments_dynamic_np2 SCENE qs_fragments NP 2 TIMEOUT 90
+             ARGS --set solid.quasi_static.fragments=dynamic)
 solid_verify(qs_beam TEST solid_qs_beam SCENE qs_beam TIMEOUT 180)
 solid_verify(qs_notch TEST solid_qs_notch SCENE qs_notch TIMEOUT 120)

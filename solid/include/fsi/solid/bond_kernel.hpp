@@ -4,6 +4,7 @@
 // in one pass. No virtual calls, no branches on the bond state: a broken bond has weight 0,
 // a no-fail bond a negative weight (|ω| enters the force).
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace fsi::solid {
@@ -21,5 +22,7 @@ BondPass compute_bond_forces(SolidModel& m);
 // The same with breaking on or off regardless of m.params.breaking (quasi-static solves
 // equilibrate without breaking, then break in a separate pass).
 BondPass compute_bond_forces(SolidModel& m, bool breaking);
+// Only the listed owned rows (the other rows' forces and damage are left as they are).
+BondPass compute_bond_forces(SolidModel& m, bool breaking, std::span<const std::int32_t> rows);
 
 }  // namespace fsi::solid

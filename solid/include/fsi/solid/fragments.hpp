@@ -2,8 +2,12 @@
 // Fragments in the quasi-static mode: particles no longer connected through intact bonds to an
 // anchor (a clamped or prescribed particle) have no static equilibrium. They are found by label
 // propagation over intact bonds (Gauss–Seidel sweeps along the particle order on each rank,
-// ghost exchange of the labels between sweeps, until no label changes on any rank) and eroded:
-// Motion::Eroded (held in place, zero velocity), never markers, counted with their volume.
+// ghost exchange of the labels between sweeps, until no label changes on any rank) and either
+//   eroded (solid.quasi_static.fragments = "remove"): Motion::Eroded (held in place, zero
+//     velocity), never markers, counted with their volume; or
+//   handed to dynamic stepping ("dynamic"): Motion::Fragment, velocity and markers kept
+//     (QuasiStatic steps them by damped velocity Verlet within each window).
+// Particles already Eroded or Fragment stay so (bonds never heal).
 #include <cstdint>
 #include <vector>
 
@@ -11,12 +15,13 @@ namespace fsi::solid {
 
 class SolidModel;
 
-struct Erosion {
-  std::int64_t particles = 0;  // eroded now, all ranks
+struct CutFree {
+  std::int64_t particles = 0;  // cut free now, all ranks
   double volume = 0.0;         // m^3
 };
 
 // label: scratch of n_local entries (kept by the caller to avoid allocation). Collective.
-Erosion erode_fragments(SolidModel& m, std::vector<double>& label);
+// Marks the particles cut free as Motion::Eroded (dynamic = false) or Motion::Fragment.
+CutFree cut_free_fragments(SolidModel& m, std::vector<double>& label, bool dynamic);
 
 }  // namespace fsi::solid

@@ -29,6 +29,9 @@ struct QuasiStaticParams {
   double tolerance = 1e-8;     // ‖residual‖ ≤ tolerance · ‖load‖ (free particles)
   int max_iterations = 20000;  // bond passes (linearised or full) per equilibrium solve
   int break_iterations = 100;  // break / re-equilibrate rounds per window
+  // Particles cut free from the anchors: eroded (Motion::Eroded) or stepped dynamically
+  // (Motion::Fragment: damped velocity Verlet within each window, quasi_static.hpp).
+  enum class Fragments { Remove, Dynamic } fragments = Fragments::Remove;
 };
 
 struct SolidParams {
@@ -78,8 +81,10 @@ struct BondList {
 };
 
 // Eroded: a fragment cut free from the clamp, removed from the quasi-static body (held in place,
-// no bonds that matter, no markers).
-enum class Motion : std::uint8_t { Free = 0, Clamped = 1, Prescribed = 2, Eroded = 3 };
+// no bonds that matter, no markers). Fragment: cut free and handed to dynamic stepping
+// (solid.quasi_static.fragments = "dynamic"): not part of the equilibrium solve, moved by damped
+// velocity Verlet within each window, still sends markers.
+enum class Motion : std::uint8_t { Free = 0, Clamped = 1, Prescribed = 2, Eroded = 3, Fragment = 4 };
 
 class SolidModel {
  public:
@@ -152,6 +157,7 @@ class SolidModel {
   bool refresh_stable_dt();
   std::int64_t global_broken_bonds() const;
   std::int64_t global_eroded_particles() const;  // Motion::Eroded, all ranks
+  std::int64_t global_fragment_particles() const;  // Motion::Fragment, all ranks
 };
 
 }  // namespace fsi::solid

@@ -7,12 +7,22 @@
 //   2. prescribed particles move by v_p (t1 − t0); the free ones are solved for equilibrium
 //      (equilibrium.hpp), warm-started from the last window's positions;
 //   3. breaking (when on): one pass breaks every bond beyond s0 at once; if any broke, the
-//      fragments cut free from the anchors are eroded (fragments.hpp) and the body is
-//      re-equilibrated; repeated until nothing breaks or solid.quasi_static.break_iterations
-//      rounds (a window that hits the cap is counted). A solve that does not converge while
-//      bonds beyond s0 remain is followed by the break pass all the same (the damaged body
-//      cannot carry the load as it is); the state in which nothing more breaks must converge;
+//      fragments cut free from the anchors are eroded or handed to dynamic stepping
+//      (fragments.hpp, solid.quasi_static.fragments) and the body is re-equilibrated; repeated
+//      until nothing breaks or solid.quasi_static.break_iterations rounds (a window that hits
+//      the cap is counted). A solve that does not converge while bonds beyond s0 remain is
+//      followed by the break pass all the same (the damaged body cannot carry the load as it
+//      is); the state in which nothing more breaks must converge;
 //   4. velocities = (x(t1) − x(t0)) / (t1 − t0) (what the fluid's markers see).
+// Fragments handed to dynamic stepping (Motion::Fragment) are, from the window after the one
+// that cut them free, stepped first in each window: damped velocity Verlet (solid.damping)
+// over [t0, t1] in ceil((t1 − t0)/dt) equal substeps at the body's stable step, forces from
+// their own bonds (which may break) and the external load, one bond pass over their rows per
+// substep; the body is held meanwhile (no bond joins them to it; contact is not applied to
+// fragments). They start from the window-average velocity of the window that cut them free,
+// keep their Verlet velocity (sent to the fluid) and their markers; they are stepped in a
+// window whose body solve is skipped too (the skip test looks at the body's load). A fragment's |v| h beyond solid.blowup_velocity Δ_s, or a
+// non-finite state, throws BlowUpError.
 // Everything it needs to continue is in SolidModel (positions, bond weights, motion incl. eroded
 // particles, the solved load), so save/restore and checkpoints of the model cover it. A solve
 // that fails to converge within max_iterations is a user error (the message says which keys to
@@ -41,10 +51,12 @@ class QuasiStatic final : public Integrator, private ForceEvaluator {
     std::int64_t broken_last = 0;            // directed bonds broken in the last window
     std::int64_t eroded_particles = 0;       // all ranks, since construction
     double eroded_volume = 0.0;              // m^3
+    std::int64_t fragment_particles = 0;     // stepped dynamically now (Motion::Fragment), all ranks
+    long fragment_steps_last = 0, fragment_steps_total = 0;  // Verlet substeps of the fragments
   };
   const Stats& stats() const { return stats_; }
   struct Timers {
-    Stopwatch solve, breaking, fragments;
+    Stopwatch solve, breaking, fragments, fragment_steps;
   };
   const Timers& timers() const { return timers_; }
 
@@ -54,9 +66,14 @@ class QuasiStatic final : public Integrator, private ForceEvaluator {
   std::int64_t break_pass();
   bool solve_once();  // true when converged
   [[noreturn]] void fail_unconverged() const;
+  void collect_fragments();       // frag_rows_, stats_.fragment_particles (collective)
+  void step_fragments(double span);
+  void fragment_forces();
 
   std::unique_ptr<EquilibriumSolver> solver_;
   std::vector<double> x_prev_, y_prev_, z_prev_, label_;
+  std::vector<std::int32_t> frag_rows_;  // owned Motion::Fragment particles (capacity n_own)
+  std::vector<std::uint8_t> stepped_;    // per owned particle: stepped as a fragment this window
   bool prescribed_moves_ = false;  // some particle has a non-zero prescribed velocity (all ranks)
   Stats stats_;
   Timers timers_;
