@@ -1,5 +1,6 @@
 #include "fsi/solid/bond_kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fsi/solid/model.hpp"
@@ -53,7 +54,7 @@ inline RowSums bond_row(std::int64_t b0, std::int64_t b1, double xi, double yi, 
 }
 
 template <bool Break>
-BondPass bond_loop(SolidModel& m, const std::int32_t* rows, std::int32_t n) {
+BondPass bond_loop(SolidModel& m, const std::int32_t* rows, std::int32_t n, double s_break) {
   const std::int64_t* __restrict row = m.bonds.row.data();
   const std::int32_t* __restrict nbr = m.bonds.nbr.data();
   const std::uint16_t* __restrict off = m.bonds.off.data();
@@ -69,7 +70,7 @@ BondPass bond_loop(SolidModel& m, const std::int32_t* rows, std::int32_t n) {
   double* __restrict damage = m.damage.data();
   const double* __restrict wtot = m.weight_total.data();
   const double cV = m.material.c * m.volume;
-  const double s0 = m.material.s0;
+  const double s0 = s_break;
   std::int64_t broken = 0;
   double broken_lw = 0.0;  // Σ |ξ| |ω| of the bonds broken now
   for (std::int32_t k = 0; k < n; ++k) {
@@ -104,13 +105,34 @@ BondPass finish_pass(SolidModel& m, const BondPass& pass) {
 }  // namespace
 
 BondPass compute_bond_forces(SolidModel& m, bool breaking) {
-  return finish_pass(m, breaking ? bond_loop<true>(m, nullptr, m.n_own) : bond_loop<false>(m, nullptr, m.n_own));
+  const double s0 = m.material.s0;
+  return finish_pass(m, breaking ? bond_loop<true>(m, nullptr, m.n_own, s0) : bond_loop<false>(m, nullptr, m.n_own, s0));
 }
 
 BondPass compute_bond_forces(SolidModel& m, bool breaking, std::span<const std::int32_t> rows) {
   const auto n = std::int32_t(rows.size());
   if (n == 0) return {};
-  return finish_pass(m, breaking ? bond_loop<true>(m, rows.data(), n) : bond_loop<false>(m, rows.data(), n));
+  const double s0 = m.material.s0;
+  return finish_pass(m, breaking ? bond_loop<true>(m, rows.data(), n, s0) : bond_loop<false>(m, rows.data(), n, s0));
+}
+
+BondPass compute_bond_forces_breaking_above(SolidModel& m, double s_break) {
+  return finish_pass(m, bond_loop<true>(m, nullptr, m.n_own, std::max(s_break, m.material.s0)));
+}
+
+double max_breakable_stretch(const SolidModel& m) {
+  double smax = -1.0;
+  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i)
+    for (auto b = std::size_t(m.bonds.row[i]); b < std::size_t(m.bonds.row[i + 1]); ++b) {
+      if (!(m.bonds.w[b] > 0.0f)) continue;
+      const auto j = std::size_t(m.bonds.nbr[b]);
+      const double dx = m.x[j] - m.x[i], dy = m.y[j] - m.y[i], dz = m.z[j] - m.z[i];
+      const std::uint16_t o = m.bonds.off[b];
+      smax = std::max(smax, (std::sqrt(dx * dx + dy * dy + dz * dz) - m.stencil.length[o]) * m.stencil.inv_length[o]);
+    }
+  double g = 0.0;
+  MPI_Allreduce(&smax, &g, 1, MPI_DOUBLE, MPI_MAX, m.comm);
+  return g;
 }
 
 BondPass compute_bond_forces(SolidModel& m) { return compute_bond_forces(m, m.params.breaking); }

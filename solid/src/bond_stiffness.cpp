@@ -48,14 +48,14 @@ void apply_bond_stiffness(SolidModel& m, const std::array<double*, 3>& u, const 
   }
 }
 
-void inverse_diagonal_blocks(const SolidModel& m, std::vector<double>& inv6) {
+void diagonal_blocks(const SolidModel& m, std::vector<double>& a6) {
   const std::size_t no = std::size_t(m.n_own);
-  inv6.assign(6 * no, 0.0);
+  a6.assign(6 * no, 0.0);
   const double cV = m.material.c * m.volume;
   const double h = m.params.spacing;
   for (std::size_t i = 0; i < no; ++i) {
     if (m.motion[i] != Motion::Free) continue;
-    double a[6] = {0, 0, 0, 0, 0, 0};  // xx yy zz xy xz yz
+    double* a = &a6[6 * i];  // xx yy zz xy xz yz
     for (auto b = std::size_t(m.bonds.row[i]); b < std::size_t(m.bonds.row[i + 1]); ++b) {
       const double w = std::fabs(double(m.bonds.w[b]));
       const auto o = m.bonds.off[b];
@@ -70,16 +70,28 @@ void inverse_diagonal_blocks(const SolidModel& m, std::vector<double>& inv6) {
       a[4] += k * n[0] * n[2];
       a[5] += k * n[1] * n[2];
     }
+  }
+}
+
+void inverse_diagonal_blocks(const SolidModel& m, std::vector<double>& inv6) {
+  diagonal_blocks(m, inv6);
+  invert_blocks(inv6);
+}
+
+void invert_blocks(std::vector<double>& inv6) {
+  const std::size_t no = inv6.size() / 6;
+  for (std::size_t i = 0; i < no; ++i) {
+    const double a[6] = {inv6[6 * i], inv6[6 * i + 1], inv6[6 * i + 2], inv6[6 * i + 3], inv6[6 * i + 4], inv6[6 * i + 5]};
     // Inverse of the symmetric 3×3 block by cofactors.
     const double c00 = a[1] * a[2] - a[5] * a[5], c01 = a[4] * a[5] - a[3] * a[2], c02 = a[3] * a[5] - a[4] * a[1];
     const double det = a[0] * c00 + a[3] * c01 + a[4] * c02;
     const double scale = a[0] + a[1] + a[2];
-    if (!(std::fabs(det) > 1e-12 * scale * scale * scale)) {  // isolated / one-bond particle
-      for (int c = 0; c < 3; ++c) inv6[6 * i + std::size_t(c)] = a[c] > 0.0 ? 1.0 / a[c] : 0.0;
+    double* r = &inv6[6 * i];
+    if (!(std::fabs(det) > 1e-12 * scale * scale * scale)) {  // fixed, isolated or one-bond particle
+      for (int c = 0; c < 6; ++c) r[c] = (c < 3 && a[c] > 0.0) ? 1.0 / a[c] : 0.0;
       continue;
     }
     const double id = 1.0 / det;
-    double* r = &inv6[6 * i];
     r[0] = c00 * id;
     r[1] = (a[0] * a[2] - a[4] * a[4]) * id;
     r[2] = (a[0] * a[1] - a[3] * a[3]) * id;

@@ -151,4 +151,62 @@ void add_contact_forces(SolidModel& m) {
     }
 }
 
+namespace {
+// Calls f(i, j, n[3]) for every active pair of a free owned particle i (j = −1: a wall).
+template <class F>
+void for_active_contacts(const SolidModel& m, F&& f) {
+  const ContactList& c = m.contact;
+  const float* w = m.bonds.w.data();
+  const bool listed = c.row.size() == std::size_t(m.n_own) + 1;
+  const double reach = 0.5 * m.params.spacing;
+  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
+    if (m.motion[i] != Motion::Free) continue;
+    if (listed)
+      for (auto k = std::size_t(c.row[i]); k < std::size_t(c.row[i + 1]); ++k) {
+        const std::int64_t b = c.bond[k];
+        if (b >= 0 && w[b] != 0.0f) continue;
+        const auto j = std::size_t(c.nbr[k]);
+        const double dx = m.x[i] - m.x[j], dy = m.y[i] - m.y[j], dz = m.z[i] - m.z[j];
+        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (c.distance[k] - r <= 0.0 || !(r > 0.0)) continue;
+        const double n[3] = {dx / r, dy / r, dz / r};
+        f(i, std::int64_t(j), n);
+      }
+    for (const auto& wall : m.params.walls) {
+      const double g = (m.x[i] - wall.point[0]) * wall.normal[0] + (m.y[i] - wall.point[1]) * wall.normal[1] +
+                       (m.z[i] - wall.point[2]) * wall.normal[2];
+      if (g < reach) f(i, std::int64_t(-1), wall.normal.data());
+    }
+  }
+}
+}  // namespace
+
+void add_contact_stiffness(SolidModel& m, const std::array<double*, 3>& u, const std::array<double*, 3>& out) {
+  if (m.nranks > 1) {
+    double* arrays[3] = {u[0], u[1], u[2]};
+    m.contact_exchange.exchange(arrays);
+  }
+  const double kV = contact_stiffness(m) * m.volume / m.material.horizon;
+  for_active_contacts(m, [&](std::size_t i, std::int64_t j, const double* n) {
+    double d[3] = {u[0][i], u[1][i], u[2][i]};
+    if (j >= 0)
+      for (int c = 0; c < 3; ++c) d[c] -= u[c][std::size_t(j)];
+    const double s = kV * (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]);
+    for (int c = 0; c < 3; ++c) out[std::size_t(c)][i] += s * n[c];
+  });
+}
+
+void add_contact_diagonal_blocks(const SolidModel& m, std::vector<double>& a6) {
+  const double kV = contact_stiffness(m) * m.volume / m.material.horizon;
+  for_active_contacts(m, [&](std::size_t i, std::int64_t, const double* n) {
+    double* a = &a6[6 * i];
+    a[0] += kV * n[0] * n[0];
+    a[1] += kV * n[1] * n[1];
+    a[2] += kV * n[2] * n[2];
+    a[3] += kV * n[0] * n[1];
+    a[4] += kV * n[0] * n[2];
+    a[5] += kV * n[1] * n[2];
+  });
+}
+
 }  // namespace fsi::solid

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fsi/solid/bond_stiffness.hpp"
+#include "fsi/solid/contact.hpp"
 #include "fsi/solid/equilibrium.hpp"
 
 namespace fsi::solid {
@@ -17,6 +18,12 @@ class NewtonCg final : public EquilibriumSolver {
   static constexpr int kHalvings = 6;
   static constexpr double kGrowth = 1e3;
   static constexpr long kMaxNewtonSteps = 100;  // the small strains need ~5-20
+  // K + kShift D instead of K in the correction (D: its diagonal blocks): breaking can leave
+  // mechanisms (zero modes of the reference-linearised K, e.g. a particle on one bond, whose
+  // stiffness is only geometric) on which CG diverges; the shift bounds them. The Newton
+  // residual uses the full forces, so the solution is unchanged; the rate changes by ~kShift
+  // over the smallest eigenvalue of D⁻¹K (~(π/N)² for N particles across the body).
+  static constexpr double kShift = 1e-6;
   NewtonCg(SolidModel& m, ForceEvaluator& forces) : m_(m), forces_(forces) {
     const auto nl = std::size_t(m.n_local), no = std::size_t(m.n_own);
     for (int c = 0; c < 3; ++c) {
@@ -32,8 +39,9 @@ class NewtonCg final : public EquilibriumSolver {
   EquilibriumResult solve(double tol, long max_passes) override {
     EquilibriumResult out;
     if (precond_epoch_ != m_.bond_epoch + 1) {  // +1: epoch 0 never matches a fresh solver
-      inverse_diagonal_blocks(m_, inv6_);
+      diagonal_blocks(m_, bond6_);
       precond_epoch_ = m_.bond_epoch + 1;
+      blocks_from_bonds();
     }
     double rn = 0.0, ref = 0.0;
     if (start_solve(m_, forces_, r_, out, rn, ref)) return out;
@@ -100,9 +108,18 @@ class NewtonCg final : public EquilibriumSolver {
     return global_sum(m_, s);
   }
 
+  // diag6_ = D (bonds [+ contact]) and inv6_ its block inverse.
+  void blocks_from_bonds() {
+    diag6_ = bond6_;
+    if (contact_) add_contact_diagonal_blocks(m_, diag6_);
+    inv6_ = diag6_;
+    invert_blocks(inv6_);
+  }
+
   // K du = r to ‖res‖ ≤ eta ‖r‖ (du = 0 start); returns the linearised passes used.
   long cg(double eta, long budget) {
     const std::size_t no = std::size_t(m_.n_own);
+    if (contact_) blocks_from_bonds();  // the active contacts of the current iterate
     for (int c = 0; c < 3; ++c) {
       std::fill(du_[std::size_t(c)].begin(), du_[std::size_t(c)].end(), 0.0);
       std::copy(r_[std::size_t(c)].begin(), r_[std::size_t(c)].end(), res_[std::size_t(c)].begin());
@@ -114,9 +131,18 @@ class NewtonCg final : public EquilibriumSolver {
     long it = 0;
     while (it < budget) {
       apply_bond_stiffness(m_, {p_[0].data(), p_[1].data(), p_[2].data()}, {q_[0].data(), q_[1].data(), q_[2].data()});
+      if (contact_)
+        add_contact_stiffness(m_, {p_[0].data(), p_[1].data(), p_[2].data()}, {q_[0].data(), q_[1].data(), q_[2].data()});
       ++it;
       double loc[1] = {0.0};
-      for (std::size_t i = 0; i < no; ++i) loc[0] += p_[0][i] * q_[0][i] + p_[1][i] * q_[1][i] + p_[2][i] * q_[2][i];
+      for (std::size_t i = 0; i < no; ++i) {
+        const double* a = &diag6_[6 * i];  // the shift kShift · D (D: the diagonal blocks)
+        const double x = p_[0][i], y = p_[1][i], z = p_[2][i];
+        q_[0][i] += kShift * (a[0] * x + a[3] * y + a[4] * z);
+        q_[1][i] += kShift * (a[3] * x + a[1] * y + a[5] * z);
+        q_[2][i] += kShift * (a[4] * x + a[5] * y + a[2] * z);
+        loc[0] += x * q_[0][i] + y * q_[1][i] + z * q_[2][i];
+      }
       const double pq = global_sum(m_, loc[0]);
       if (!(pq > 0.0)) break;
       const double alpha = rz / pq;
@@ -145,7 +171,8 @@ class NewtonCg final : public EquilibriumSolver {
 
   SolidModel& m_;
   ForceEvaluator& forces_;
-  std::vector<double> inv6_;
+  const bool contact_ = m_.params.contact && m_.params.qs.contact_tangent;
+  std::vector<double> bond6_, diag6_, inv6_;
   std::uint64_t precond_epoch_ = 0;
   Field r_, res_, z_, q_, du_, p_;  // p_ has ghost slots (n_local)
 };

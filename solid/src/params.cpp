@@ -37,6 +37,10 @@ SolidParams params_from_scene(const config::Scene& scene) {
   p.qs.tolerance = q.real("tolerance");
   p.qs.max_iterations = int(q.integer("max_iterations"));
   p.qs.break_iterations = int(q.integer("break_iterations"));
+  p.qs.break_order = q.string("break_order") == "most_stretched" ? QuasiStaticParams::BreakOrder::MostStretched
+                                                                 : QuasiStaticParams::BreakOrder::All;
+  p.qs.break_band = q.real("break_band");
+  p.qs.contact_tangent = q.boolean("contact_tangent");
   p.qs.fragments = q.string("fragments") == "dynamic" ? QuasiStaticParams::Fragments::Dynamic
                                                        : QuasiStaticParams::Fragments::Remove;
   p.geometry = geometry_from_tables(t.tables("shape"), t.real("spacing"));

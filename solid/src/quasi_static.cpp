@@ -60,10 +60,18 @@ bool QuasiStatic::load_unchanged() const {
   return g[0] <= tol * tol * g[1];
 }
 
-// Breaks every bond beyond s0 at the current (equilibrium) positions; the ghosts are current
+// Breaks every bond beyond s0 (or, most stretched first, those within break_band of the largest
+// stretch) at the current (equilibrium) positions; the ghosts are current
 // from the solve's last force evaluation. Returns the directed bonds broken on all ranks.
 std::int64_t QuasiStatic::break_pass() {
-  const BondPass p = compute_bond_forces(m_, true);
+  BondPass p;
+  if (m_.params.qs.break_order == QuasiStaticParams::BreakOrder::MostStretched) {
+    const double smax = max_breakable_stretch(m_);
+    ++stats_.passes_last;
+    p = compute_bond_forces_breaking_above(m_, (1.0 - m_.params.qs.break_band) * smax);
+  } else {
+    p = compute_bond_forces(m_, true);
+  }
   if (m_.params.contact) add_contact_forces(m_);
   std::int64_t g = 0;
   MPI_Allreduce(&p.newly_broken, &g, 1, MPI_INT64_T, MPI_SUM, m_.comm);

@@ -110,6 +110,15 @@ const config::Schema& solid_schema() {
                  0.0, 0.1, {}, true},
                 {"max_iterations", Type::Int, "20000", "", "bond passes per equilibrium solve before giving up", 1},
                 {"break_iterations", Type::Int, "100", "", "break + re-equilibrate rounds per window (cap)", 1},
+                {"break_order", Type::String, "\"all\"", "", "each break round breaks: all (every bond beyond s0) "
+                                                            "or most_stretched (those within break_band of the largest "
+                                                            "stretch), then re-equilibrates",
+                 {}, {}, {"all", "most_stretched"}},
+                {"break_band", Type::Real, "0.02", "", "most_stretched: bonds with s ≥ max(s0, (1 − band) s_max) break "
+                                                      "together", 0.0, 1.0},
+                {"contact_tangent", Type::Bool, "true", "", "newton_cg with solid.contact: the active contacts' "
+                                                          "normal stiffness enters the linearised operator (false: "
+                                                          "bonds only; contact only in the residual)"},
                 {"fragments", Type::String, "\"remove\"", "", "particles and clusters cut free from the clamp: remove "
                                                                "(eroded: counted, no markers) or dynamic (damped velocity "
                                                                "Verlet within each window, solid.damping; markers kept)",

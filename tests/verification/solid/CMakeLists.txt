@@ -26,7 +26,7 @@ function(solid_verify name)  # name [NP n] [LABELS ...] [TIMEOUT s] [ARGS ...]
                        ENVIRONMENT "${solid_mpi_env}")
 endfunction()
 
-foreach(case energy wave static fracture_energy notch decomposition qs_equilibrium qs_fragments qs_beam qs_notch)
+foreach(case energy wave static fracture_energy notch decomposition qs_equilibrium qs_fragments qs_beam qs_notch qs_crack_path)
   add_executable(verify_solid_${case} verify_${case}.cpp)
   target_link_libraries(verify_solid_${case} PRIVATE fsi_solid)
 endforeach()
@@ -50,6 +50,10 @@ endforeach()
 # Quasi-static solid (issue 8): equals the damped-dynamic equilibrium, convergence, decomposition.
 solid_verify(qs_equilibrium TEST solid_qs_block SCENE qs_block TIMEOUT 120)
 solid_verify(qs_equilibrium TEST solid_qs_cantilever SCENE qs_cantilever TIMEOUT 180)
+# Contact in the Newton–CG operator: the cantilever resting on a wall (without the contact
+# stiffness in the operator, solid.quasi_static.contact_tangent = false, Newton diverges here).
+solid_verify(qs_equilibrium TEST solid_qs_contact SCENE qs_contact TIMEOUT 180)
+solid_verify(qs_equilibrium TEST solid_qs_contact_np2 SCENE qs_contact NP 2 TIMEOUT 180)
 solid_verify(qs_equilibrium TEST solid_qs_block_np2 SCENE qs_block NP 2 TIMEOUT 180)
 solid_verify(qs_equilibrium TEST solid_qs_block_np3 SCENE qs_block NP 3 TIMEOUT 180)
 solid_verify(qs_fragments TEST solid_qs_fragments SCENE qs_fragments TIMEOUT 60)
@@ -61,3 +65,8 @@ solid_verify(qs_fragments TEST solid_qs_fragments_dynamic_np2 SCENE qs_fragments
              ARGS --set solid.quasi_static.fragments=dynamic)
 solid_verify(qs_beam TEST solid_qs_beam SCENE qs_beam TIMEOUT 180)
 solid_verify(qs_notch TEST solid_qs_notch SCENE qs_notch TIMEOUT 120)
+# Breaking order and crack paths: both orders against the dynamic run at Δ = 1 mm; the slow case
+# adds Δ = 0.5 mm (resolution independence; bench/RESULTS.md).
+solid_verify(qs_crack_path TEST solid_qs_crack_path SCENE qs_crack_path TIMEOUT 180)
+solid_verify(qs_crack_path TEST solid_qs_crack_path_two_resolutions SCENE qs_crack_path LABELS slow TIMEOUT 3000
+             ARGS --set verify.spacings=[1e-3,5e-4])

@@ -26,22 +26,6 @@ const config::Section kVerify{"verify",
                                {"max_steps", config::Type::Int, "20000", "", "cap on the dynamic run"},
                                {"tolerance", config::Type::Real, "0.05", "", "crack-start load, relative"}}};
 
-// Largest stretch over breakable bonds (w > 0), all ranks.
-double max_breakable_stretch(const SolidModel& m) {
-  double smax = -1.0;
-  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i)
-    for (auto b = std::size_t(m.bonds.row[i]); b < std::size_t(m.bonds.row[i + 1]); ++b) {
-      if (!(m.bonds.w[b] > 0.0f)) continue;
-      const auto j = std::size_t(m.bonds.nbr[b]);
-      const double dx = m.x[j] - m.x[i], dy = m.y[j] - m.y[i], dz = m.z[j] - m.z[i];
-      const double L = m.stencil.length[m.bonds.off[b]];
-      smax = std::max(smax, (std::sqrt(dx * dx + dy * dy + dz * dz) - L) / L);
-    }
-  double g = 0.0;
-  MPI_Allreduce(&smax, &g, 1, MPI_DOUBLE, MPI_MAX, m.comm);
-  return g;
-}
-
 std::int64_t breaks_at(const SolidParams& p, double t) {
   SolidParams q = p;
   q.breaking = true;

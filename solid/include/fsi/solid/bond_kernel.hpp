@@ -24,5 +24,11 @@ BondPass compute_bond_forces(SolidModel& m);
 BondPass compute_bond_forces(SolidModel& m, bool breaking);
 // Only the listed owned rows (the other rows' forces and damage are left as they are).
 BondPass compute_bond_forces(SolidModel& m, bool breaking, std::span<const std::int32_t> rows);
+// Breaking on, but only the breakable bonds stretched beyond max(s_break, s0) break (the
+// quasi-static "most stretched first" order); the energy booked per bond is still at s0.
+BondPass compute_bond_forces_breaking_above(SolidModel& m, double s_break);
+// Largest stretch over the intact breakable bonds (w > 0) at the current positions (ghosts as
+// last exchanged), all ranks (collective); −1 when there is none.
+double max_breakable_stretch(const SolidModel& m);
 
 }  // namespace fsi::solid

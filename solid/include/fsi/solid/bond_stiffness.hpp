@@ -19,6 +19,10 @@ void apply_bond_stiffness(SolidModel& m, const std::array<double*, 3>& u, const 
 // The 3×3 diagonal blocks of K, inverted (symmetric: xx, yy, zz, xy, xz, yz per owned
 // particle; zero for fixed particles or a singular block): the block-Jacobi preconditioner.
 void inverse_diagonal_blocks(const SolidModel& m, std::vector<double>& inv6);
+// The 3×3 diagonal blocks themselves (same layout; zero for fixed particles).
+void diagonal_blocks(const SolidModel& m, std::vector<double>& a6);
+// In place: blocks (6 per particle) → their inverses (diagonal fallback for singular ones).
+void invert_blocks(std::vector<double>& a6);
 
 // Gershgorin row sum S_i = Σ_j c V |ω_ij| / |ξ| (≥ the row norm of the diagonal block).
 double stiffness_row_sum(const SolidModel& m, std::size_t i);

@@ -12,6 +12,7 @@
 // all-gathered, and every off-rank particle within the candidate distance of an owned one that
 // is not already a bond ghost becomes a contact ghost (exchanged every step like bond ghosts),
 // so fragments meet across rank boundaries exactly as on one rank.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,5 +43,16 @@ void update_contact_ghosts(SolidModel& m, double cut);
 bool contact_needs_rebuild(const SolidModel& m);
 // Adds contact force densities to m.fx/fy/fz (pairs and walls).
 void add_contact_forces(SolidModel& m);
+
+// The contact part of the linearised operator at the current positions (the quasi-static
+// Newton–CG): every active pair (no intact bond, r < d_ij) adds its normal stiffness
+// kV n nᵀ (n = (x_i − x_j)/r, kV = k V/δ) to K_ii and −kV n nᵀ to K_ij, every active wall
+// (g < Δ_s/2) kV n_w n_wᵀ to K_ii; the gap-softening term kV (d − r)/r (I − n nᵀ) is left out
+// so the operator stays positive semi-definite. Rows of non-free particles are zero.
+// out += K_c u; u: 3 arrays of n_local entries whose contact ghosts are exchanged here
+// (collective; the bond ghosts must be current).
+void add_contact_stiffness(SolidModel& m, const std::array<double*, 3>& u, const std::array<double*, 3>& out);
+// a6 (6 per owned particle: xx yy zz xy xz yz) += the contact diagonal blocks.
+void add_contact_diagonal_blocks(const SolidModel& m, std::vector<double>& a6);
 
 }  // namespace fsi::solid

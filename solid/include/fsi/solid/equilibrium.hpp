@@ -12,7 +12,10 @@
 //             block-Jacobi preconditioned CG on the reference-linearised operator K to a
 //             relative tolerance η (max(1e-3, 0.3 tol r_ref/‖r‖)); the small strains make K a
 //             close tangent, so few outer steps are needed (at most 100); a step that
-//             raises the residual more than 1000-fold is halved (up to 6 times).
+//             raises the residual more than 1000-fold is halved (up to 6 times). With
+//             solid.contact (and quasi_static.contact_tangent) the normal stiffness of the
+//             contacts active at the current iterate is added to K and to its diagonal blocks
+//             (contact.hpp), so a body pressed on a wall or on itself converges like a bonded one.
 //   Adr       adaptive dynamic relaxation (Kilic & Madenci 2010, Theor. Appl. Fract. Mech. 53):
 //             central differences with unit step, fictitious density λ_i = S_i/2 (¼ of the
 //             Gershgorin row bound 2 S_i of K), damping c = 2 √(uᵀ ¹K u / uᵀu) from the local

@@ -32,6 +32,11 @@ struct QuasiStaticParams {
   // Particles cut free from the anchors: eroded (Motion::Eroded) or stepped dynamically
   // (Motion::Fragment: damped velocity Verlet within each window, quasi_static.hpp).
   enum class Fragments { Remove, Dynamic } fragments = Fragments::Remove;
+  // Breaking rounds: every bond beyond s0 at once (All), or only those within break_band of
+  // the largest stretch s_max (s ≥ max(s0, (1 − break_band) s_max): MostStretched).
+  enum class BreakOrder { All, MostStretched } break_order = BreakOrder::All;
+  double break_band = 0.02;
+  bool contact_tangent = true;  // newton_cg: active contacts' normal stiffness in the operator
 };
 
 struct SolidParams {

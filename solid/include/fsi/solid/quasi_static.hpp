@@ -6,7 +6,9 @@
 //      skipped);
 //   2. prescribed particles move by v_p (t1 − t0); the free ones are solved for equilibrium
 //      (equilibrium.hpp), warm-started from the last window's positions;
-//   3. breaking (when on): one pass breaks every bond beyond s0 at once; if any broke, the
+//   3. breaking (when on): one pass breaks every bond beyond s0 at once (break_order = "all")
+//      or only the most stretched ones (s ≥ max(s0, (1 − break_band) s_max), "most_stretched",
+//      one more pass for s_max); if any broke, the
 //      fragments cut free from the anchors are eroded or handed to dynamic stepping
 //      (fragments.hpp, solid.quasi_static.fragments) and the body is re-equilibrated; repeated
 //      until nothing breaks or solid.quasi_static.break_iterations rounds (a window that hits
