@@ -18,11 +18,12 @@ class NewtonCg final : public EquilibriumSolver {
   static constexpr int kHalvings = 6;
   static constexpr double kGrowth = 1e3;
   static constexpr long kMaxNewtonSteps = 100;  // the small strains need ~5-20
-  // K + kShift D instead of K in the correction (D: its diagonal blocks): breaking can leave
-  // mechanisms (zero modes of the reference-linearised K, e.g. a particle on one bond, whose
-  // stiffness is only geometric) on which CG diverges; the shift bounds them. The Newton
-  // residual uses the full forces, so the solution is unchanged; the rate changes by ~kShift
-  // over the smallest eigenvalue of D⁻¹K (~(π/N)² for N particles across the body).
+  // On particles with a broken bond, K + kShift D_i instead of K in the correction (D_i: the
+  // diagonal block; per particle, so decomposition-independent): breaking can leave mechanisms
+  // (zero modes of the reference-linearised K, e.g. a particle on one bond, whose stiffness is
+  // only geometric) on which CG diverges; the shift bounds them. The Newton residual uses the full forces, so the solution is unchanged, but
+  // the outer rate slows by ~kShift over the smallest eigenvalue of D⁻¹K (on the intact
+  // bench block a shift everywhere cost 24% more passes cold, 40% warm: hence damaged only).
   static constexpr double kShift = 1e-6;
   NewtonCg(SolidModel& m, ForceEvaluator& forces) : m_(m), forces_(forces) {
     const auto nl = std::size_t(m.n_local), no = std::size_t(m.n_own);
@@ -41,6 +42,13 @@ class NewtonCg final : public EquilibriumSolver {
     if (precond_epoch_ != m_.bond_epoch + 1) {  // +1: epoch 0 never matches a fresh solver
       diagonal_blocks(m_, bond6_);
       precond_epoch_ = m_.bond_epoch + 1;
+      shift6_.assign(bond6_.size(), 0.0);
+      for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+        bool broken = false;
+        for (auto b = std::size_t(m_.bonds.row[i]); b < std::size_t(m_.bonds.row[i + 1]); ++b) broken |= m_.bonds.w[b] == 0.0f;
+        if (broken)
+          for (std::size_t c = 0; c < 6; ++c) shift6_[6 * i + c] = kShift * bond6_[6 * i + c];
+      }
       blocks_from_bonds();
     }
     double rn = 0.0, ref = 0.0;
@@ -136,11 +144,11 @@ class NewtonCg final : public EquilibriumSolver {
       ++it;
       double loc[1] = {0.0};
       for (std::size_t i = 0; i < no; ++i) {
-        const double* a = &diag6_[6 * i];  // the shift kShift · D (D: the diagonal blocks)
+        const double* a = &shift6_[6 * i];  // kShift D_i on damaged particles
         const double x = p_[0][i], y = p_[1][i], z = p_[2][i];
-        q_[0][i] += kShift * (a[0] * x + a[3] * y + a[4] * z);
-        q_[1][i] += kShift * (a[3] * x + a[1] * y + a[5] * z);
-        q_[2][i] += kShift * (a[4] * x + a[5] * y + a[2] * z);
+        q_[0][i] += a[0] * x + a[3] * y + a[4] * z;
+        q_[1][i] += a[3] * x + a[1] * y + a[5] * z;
+        q_[2][i] += a[4] * x + a[5] * y + a[2] * z;
         loc[0] += x * q_[0][i] + y * q_[1][i] + z * q_[2][i];
       }
       const double pq = global_sum(m_, loc[0]);
@@ -174,6 +182,7 @@ class NewtonCg final : public EquilibriumSolver {
   const bool contact_ = m_.params.contact && m_.params.qs.contact_tangent;
   std::vector<double> bond6_, diag6_, inv6_;
   std::uint64_t precond_epoch_ = 0;
+  std::vector<double> shift6_;  // kShift D_i for particles with a broken bond, else 0
   Field r_, res_, z_, q_, du_, p_;  // p_ has ghost slots (n_local)
 };
 

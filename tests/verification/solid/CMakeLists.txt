@@ -70,3 +70,9 @@ solid_verify(qs_notch TEST solid_qs_notch SCENE qs_notch TIMEOUT 120)
 solid_verify(qs_crack_path TEST solid_qs_crack_path SCENE qs_crack_path TIMEOUT 180)
 solid_verify(qs_crack_path TEST solid_qs_crack_path_two_resolutions SCENE qs_crack_path LABELS slow TIMEOUT 3000
              ARGS --set verify.spacings=[1e-3,5e-4])
+# The quasi-static solid in the coupled loop (fsi-fluid + fsi-solid + fsi-coupler through the
+# launcher): explicit and implicit windows, restart from a checkpoint bit for bit.
+add_test(NAME solid_qs_coupled_restart
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupled_quasi_static.py --root ${PROJECT_SOURCE_DIR}
+                 --bin ${CMAKE_BINARY_DIR}/bin --work ${solid_out}/solid_qs_coupled_restart)
+set_tests_properties(solid_qs_coupled_restart PROPERTIES LABELS "verification;integration" TIMEOUT 300 RUN_SERIAL TRUE)

@@ -40,7 +40,7 @@ const config::Section kVerify{
      {"propagation_time", config::Type::Real, "3e-4", "s", "dynamic: time stepped after the split"},
      {"max_steps", config::Type::Int, "200000", "", "cap on the dynamic run"},
      {"notch_tip_x", config::Type::Real, "0.015", "m", "notch tip (the path's height is taken there)"},
-     {"check_order", config::Type::String, "\"most_stretched\"", "", "the order checked: all | most_stretched"},
+     {"check_order", config::Type::String, "\"all\"", "", "the order checked: all | most_stretched"},
      {"angle_tolerance", config::Type::Real, "5.0", "deg", "crack angle"},
      {"offset_tolerance", config::Type::Real, "2e-3", "m", "height of the path at the notch tip"},
      {"tip_tolerance", config::Type::Real, "5e-3", "m", "crack tip position"}}};
