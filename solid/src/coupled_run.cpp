@@ -81,7 +81,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
     anchored_ = any != 0;
     // A held body's clusters not connected to its anchors (loose spheres of a generated porous
     // medium) are removed at the start; quasi-static mode does this itself.
-    if (anchored_ && !m_.params.quasi_static) erode_fragments(m_, label_);
+    if (anchored_ && !m_.params.quasi_static) cut_free_fragments(m_, label_, false);
     log_.emplace(out_ / "window_metrics.csv", rank_ == 0);
     MPI_Comm_size(comm_, &size_);
     solver_.markers();
@@ -142,7 +142,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
       m_.dt = dt_own_;
       // Fragments that bonds breaking cut free from the clamp are removed (eroded: counted,
       // no markers, not stepped) at the end of the window they detach in.
-      if (anchored_ && m_.global_broken_bonds() != broken_before) erode_fragments(m_, label_);
+      if (anchored_ && m_.global_broken_bonds() != broken_before) cut_free_fragments(m_, label_, false);
       if (a.t1 > a.t0 && steps != w.substeps)
         throw std::logic_error("fsi-solid took " + std::to_string(steps) + " substeps, the window rule " +
                                std::to_string(w.substeps));
@@ -434,7 +434,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
   long fields_every_ = 0;                    // windows between particle snapshots (0 = end only)
   std::uint64_t snapshot_window_ = ~0ull;    // window whose start wrote the last snapshot
   bool anchored_ = false;                    // some particle is clamped or prescribed (all ranks)
-  std::vector<double> label_;                // connectivity labels of erode_fragments (scratch)
+  std::vector<double> label_;                // connectivity labels of cut_free_fragments (scratch)
   std::optional<Calibration> calibration_;   // once calibrate_exceedance ran (or restored)
   std::optional<fsi::WindowMetricsLog> log_;  // OUT/<name>/window_metrics.csv (rank 0)
   std::optional<ParticleOutput> particles_;   // snapshots: at the calibration and at Stop

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fsi/solid/bond_stiffness.hpp"
+#include "fsi/solid/contact.hpp"
 #include "fsi/solid/equilibrium.hpp"
 
 namespace fsi::solid {
@@ -17,6 +18,13 @@ class NewtonCg final : public EquilibriumSolver {
   static constexpr int kHalvings = 6;
   static constexpr double kGrowth = 1e3;
   static constexpr long kMaxNewtonSteps = 100;  // the small strains need ~5-20
+  // On particles with a broken bond, K + kShift D_i instead of K in the correction (D_i: the
+  // diagonal block; per particle, so decomposition-independent): breaking can leave mechanisms
+  // (zero modes of the reference-linearised K, e.g. a particle on one bond, whose stiffness is
+  // only geometric) on which CG diverges; the shift bounds them. The Newton residual uses the full forces, so the solution is unchanged, but
+  // the outer rate slows by ~kShift over the smallest eigenvalue of D⁻¹K (on the intact
+  // bench block a shift everywhere cost 24% more passes cold, 40% warm: hence damaged only).
+  static constexpr double kShift = 1e-6;
   NewtonCg(SolidModel& m, ForceEvaluator& forces) : m_(m), forces_(forces) {
     const auto nl = std::size_t(m.n_local), no = std::size_t(m.n_own);
     for (int c = 0; c < 3; ++c) {
@@ -32,8 +40,16 @@ class NewtonCg final : public EquilibriumSolver {
   EquilibriumResult solve(double tol, long max_passes) override {
     EquilibriumResult out;
     if (precond_epoch_ != m_.bond_epoch + 1) {  // +1: epoch 0 never matches a fresh solver
-      inverse_diagonal_blocks(m_, inv6_);
+      diagonal_blocks(m_, bond6_);
       precond_epoch_ = m_.bond_epoch + 1;
+      shift6_.assign(bond6_.size(), 0.0);
+      for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+        bool broken = false;
+        for (auto b = std::size_t(m_.bonds.row[i]); b < std::size_t(m_.bonds.row[i + 1]); ++b) broken |= m_.bonds.w[b] == 0.0f;
+        if (broken)
+          for (std::size_t c = 0; c < 6; ++c) shift6_[6 * i + c] = kShift * bond6_[6 * i + c];
+      }
+      blocks_from_bonds();
     }
     double rn = 0.0, ref = 0.0;
     if (start_solve(m_, forces_, r_, out, rn, ref)) return out;
@@ -100,9 +116,18 @@ class NewtonCg final : public EquilibriumSolver {
     return global_sum(m_, s);
   }
 
+  // diag6_ = D (bonds [+ contact]) and inv6_ its block inverse.
+  void blocks_from_bonds() {
+    diag6_ = bond6_;
+    if (contact_) add_contact_diagonal_blocks(m_, diag6_);
+    inv6_ = diag6_;
+    invert_blocks(inv6_);
+  }
+
   // K du = r to ‖res‖ ≤ eta ‖r‖ (du = 0 start); returns the linearised passes used.
   long cg(double eta, long budget) {
     const std::size_t no = std::size_t(m_.n_own);
+    if (contact_) blocks_from_bonds();  // the active contacts of the current iterate
     for (int c = 0; c < 3; ++c) {
       std::fill(du_[std::size_t(c)].begin(), du_[std::size_t(c)].end(), 0.0);
       std::copy(r_[std::size_t(c)].begin(), r_[std::size_t(c)].end(), res_[std::size_t(c)].begin());
@@ -114,9 +139,18 @@ class NewtonCg final : public EquilibriumSolver {
     long it = 0;
     while (it < budget) {
       apply_bond_stiffness(m_, {p_[0].data(), p_[1].data(), p_[2].data()}, {q_[0].data(), q_[1].data(), q_[2].data()});
+      if (contact_)
+        add_contact_stiffness(m_, {p_[0].data(), p_[1].data(), p_[2].data()}, {q_[0].data(), q_[1].data(), q_[2].data()});
       ++it;
       double loc[1] = {0.0};
-      for (std::size_t i = 0; i < no; ++i) loc[0] += p_[0][i] * q_[0][i] + p_[1][i] * q_[1][i] + p_[2][i] * q_[2][i];
+      for (std::size_t i = 0; i < no; ++i) {
+        const double* a = &shift6_[6 * i];  // kShift D_i on damaged particles
+        const double x = p_[0][i], y = p_[1][i], z = p_[2][i];
+        q_[0][i] += a[0] * x + a[3] * y + a[4] * z;
+        q_[1][i] += a[3] * x + a[1] * y + a[5] * z;
+        q_[2][i] += a[4] * x + a[5] * y + a[2] * z;
+        loc[0] += x * q_[0][i] + y * q_[1][i] + z * q_[2][i];
+      }
       const double pq = global_sum(m_, loc[0]);
       if (!(pq > 0.0)) break;
       const double alpha = rz / pq;
@@ -145,8 +179,10 @@ class NewtonCg final : public EquilibriumSolver {
 
   SolidModel& m_;
   ForceEvaluator& forces_;
-  std::vector<double> inv6_;
+  const bool contact_ = m_.params.contact && m_.params.qs.contact_tangent;
+  std::vector<double> bond6_, diag6_, inv6_;
   std::uint64_t precond_epoch_ = 0;
+  std::vector<double> shift6_;  // kShift D_i for particles with a broken bond, else 0
   Field r_, res_, z_, q_, du_, p_;  // p_ has ghost slots (n_local)
 };
 
