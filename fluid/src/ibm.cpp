@@ -58,14 +58,9 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
   stencil_.clear();
   for (std::size_t h = 0; h < n; ++h) {
     for (int d = 0; d < 3; ++d) forcing_x_[h][d] = m.position[h][d] - rd * m.normal[h][d];
-    std::array<DeltaStencil, 3> st;
-    bool any = false;
-    for (int c = 0; c < 3; ++c) {
-      st[c] = delta_stencil(grid_, periodic_, forcing_x_[h], c);
-      any = any || st[c].touches;
-    }
+    const VelocityStencil st = velocity_stencil(grid_, periodic_, forcing_x_[h]);
     owner_[h] = owns_cell(grid_, periodic_, forcing_x_[h]);
-    if (!any) continue;
+    if (!st.touches) continue;
     touches_[h] = 1;
     local_.push_back(h);
     stencil_.push_back(st);
@@ -88,16 +83,24 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
   elapsed_ = 0.0;
 }
 
+void ImmersedBoundary::check_shape(const Velocity& u) const {
+  const Field& f = u[0];
+  if (f.nx() != grid_.n_local[0] || f.ny() != grid_.n_local[1] || f.nz() != grid_.n_local[2])
+    throw std::logic_error("ImmersedBoundary: velocity field is not shaped like this rank's block");
+}
+
 void ImmersedBoundary::interpolate(const Velocity& u) {
+  check_shape(u);
   for (std::size_t l = 0; l < local_.size(); ++l) {
     const std::size_t h = local_[l];
-    for (int c = 0; c < 3; ++c) values_[3 * h + c] = stencil_[l][c].interpolate(u[c]);
+    stencil_[l].interpolate(u, &values_[3 * h]);
   }
   shared_.reduce(values_);
 }
 
 void ImmersedBoundary::apply(Velocity& u, double dt_sub, double time) {
   const double dv_over_h3 = 1.0 / (grid_.spacing * grid_.spacing);  // ΔV_h/(A_h Δ³) = 1/Δ²
+  check_shape(u);
   // Substep r of the step starting at `time` (the Stepper passes the step's start time).
   substep_ = (time == substep_time_ && substep_ < 2) ? substep_ + 1 : 0;
   substep_time_ = time;
@@ -119,11 +122,12 @@ void ImmersedBoundary::apply(Velocity& u, double dt_sub, double time) {
       const std::size_t h = local_[l];
       const double scale = markers_.area[h] * dv_over_h3;
       const double dv = markers_.area[h] * grid_.spacing;  // ΔV_h = A_h Δ
+      const double* du = &values_[3 * h];                    // Δt_r ΔQ_h
+      const double amplitude[3] = {du[0] * scale, du[1] * scale, du[2] * scale};
+      stencil_[l].spread(u, amplitude);
       for (int c = 0; c < 3; ++c) {
-        const double du = values_[3 * h + c];  // Δt_r ΔQ_h
-        stencil_[l][c].spread(u[c], du * scale);
-        q_[h][c] += du / dt_sub;
-        if (owner_[h]) impulse_[h][c] += rho_ * dv * du;
+        q_[h][c] += du[c] / dt_sub;
+        if (owner_[h]) impulse_[h][c] += rho_ * dv * du[c];
       }
     }
   }

@@ -28,6 +28,7 @@
 #include "fluid/ibm_delta.hpp"
 #include "fluid/ibm_markers.hpp"
 #include "fluid/ibm_shared_sum.hpp"
+#include "fluid/ibm_stencil.hpp"
 #include "fluid/settings.hpp"
 #include "fluid/state.hpp"
 #include "fluid/step.hpp"
@@ -101,6 +102,7 @@ class ImmersedBoundary final : public ForcingHook {
 
  private:
   void interpolate(const Velocity& u);  // values_ ← Û at the local markers (totals)
+  void check_shape(const Velocity& u) const;  // the stencils' offsets assume this rank's block
 
   Grid grid_;
   std::array<bool, 3> periodic_{};
@@ -110,7 +112,7 @@ class ImmersedBoundary final : public ForcingHook {
   MarkerSet markers_;
   std::vector<Vec3> forcing_x_;                       // X_h − r_d n̂_h
   std::vector<std::size_t> local_;                    // markers touching this block, ascending
-  std::vector<std::array<DeltaStencil, 3>> stencil_;  // per local marker and component
+  std::vector<VelocityStencil> stencil_;             // per local marker, all three components
   std::vector<char> touches_, owner_;                 // per marker
   SharedSum shared_;
   std::vector<double> values_;  // 3 per marker: interpolated velocity, then V − Û
