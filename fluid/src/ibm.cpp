@@ -65,6 +65,7 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
     local_.push_back(h);
     stencil_.push_back(st);
   }
+  order_by_cell();
   shared_.set_items(touches_, 3);
   values_.assign(3 * n, 0.0);
   // Keep the warm start when the markers are the same ones (a moving body), else start at zero.
@@ -81,6 +82,32 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
   if (bodies != int(diag_.bodies.size()))
     throw std::logic_error("ImmersedBoundary::set_markers: ranks were given different marker sets");
   elapsed_ = 0.0;
+}
+
+void ImmersedBoundary::order_by_cell() {
+  // Key: the global cell of the forcing point, z slowest (the fields' layout), wrapped like
+  // owns_cell(); ties keep the marker order. The same on every decomposition, so each grid point
+  // receives its spread contributions in the same order on any rank count.
+  std::vector<std::pair<long long, std::size_t>> key(local_.size());
+  for (std::size_t l = 0; l < local_.size(); ++l) {
+    long long k = 0;
+    for (int d = 2; d >= 0; --d) {
+      const int n = grid_.n_global[d];
+      long c = long(std::floor(forcing_x_[local_[l]][d] / grid_.spacing));
+      c = periodic_[d] ? ((c % n) + n) % n : std::clamp<long>(c, 0, n - 1);
+      k = k * n + c;
+    }
+    key[l] = {k, l};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<std::size_t> local(local_.size());
+  std::vector<VelocityStencil> stencil(local_.size());
+  for (std::size_t l = 0; l < key.size(); ++l) {
+    local[l] = local_[key[l].second];
+    stencil[l] = stencil_[key[l].second];
+  }
+  local_.swap(local);
+  stencil_.swap(stencil);
 }
 
 void ImmersedBoundary::check_shape(const Velocity& u) const {

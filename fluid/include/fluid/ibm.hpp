@@ -102,6 +102,7 @@ class ImmersedBoundary final : public ForcingHook {
 
  private:
   void interpolate(const Velocity& u);  // values_ ← Û at the local markers (totals)
+  void order_by_cell();  // local_ and stencil_ in the order of the forcing points' cells (locality)
   void check_shape(const Velocity& u) const;  // the stencils' offsets assume this rank's block
 
   Grid grid_;
@@ -111,7 +112,7 @@ class ImmersedBoundary final : public ForcingHook {
   IbmSettings settings_;
   MarkerSet markers_;
   std::vector<Vec3> forcing_x_;                       // X_h − r_d n̂_h
-  std::vector<std::size_t> local_;                    // markers touching this block, ascending
+  std::vector<std::size_t> local_;                    // markers touching this block, by cell
   std::vector<VelocityStencil> stencil_;             // per local marker, all three components
   std::vector<char> touches_, owner_;                 // per marker
   SharedSum shared_;
