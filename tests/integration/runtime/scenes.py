@@ -49,6 +49,8 @@ SCENES = {
     # two-way FSI: both in full (about 5 s each); their momentum and slip checks
     V + "coupled_sphere_array.toml": ([], [], True),
     V + "coupled_oscillating_sphere.toml": (["run.end_time=0.5"], [], True),
+    # the channel momentum balance in full (about 4 s); its slip check
+    V + "coupled_channel_momentum.toml": ([], [], True),
 }
 shipped = sorted(os.path.relpath(p, a.root) for p in glob.glob(os.path.join(a.root, "configs", "**", "*.toml"),
                                                                 recursive=True))

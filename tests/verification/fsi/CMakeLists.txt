@@ -7,3 +7,7 @@ add_test(NAME verification_fsi_oscillating_sphere
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/oscillating_sphere.py --root ${CMAKE_SOURCE_DIR}
           --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/oscillating_sphere)
 set_tests_properties(verification_fsi_oscillating_sphere PROPERTIES LABELS "verification" TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME verification_fsi_channel_momentum
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/channel_momentum.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/channel_momentum)
+set_tests_properties(verification_fsi_channel_momentum PROPERTIES LABELS "verification" TIMEOUT 300 RUN_SERIAL TRUE)
