@@ -55,15 +55,20 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
   touches_.assign(n, 0);
   owner_.assign(n, 0);
   local_.clear();
-  stencil_.clear();
+  for (auto& st : stencil_) st.clear();
   for (std::size_t h = 0; h < n; ++h) {
     for (int d = 0; d < 3; ++d) forcing_x_[h][d] = m.position[h][d] - rd * m.normal[h][d];
-    const VelocityStencil st = velocity_stencil(grid_, periodic_, forcing_x_[h]);
+    std::array<DeltaStencil, 3> st;
+    bool any = false;
+    for (int c = 0; c < 3; ++c) {
+      st[std::size_t(c)] = delta_stencil(grid_, periodic_, forcing_x_[h], c);
+      any = any || st[std::size_t(c)].touches;
+    }
     owner_[h] = owns_cell(grid_, periodic_, forcing_x_[h]);
-    if (!st.touches) continue;
+    if (!any) continue;
     touches_[h] = 1;
     local_.push_back(h);
-    stencil_.push_back(st);
+    for (std::size_t c = 0; c < 3; ++c) stencil_[c].push_back(flat_stencil(st[c], grid_));
   }
   order_by_cell();
   shared_.set_items(touches_, 3);
@@ -101,13 +106,13 @@ void ImmersedBoundary::order_by_cell() {
   }
   std::sort(key.begin(), key.end());
   std::vector<std::size_t> local(local_.size());
-  std::vector<VelocityStencil> stencil(local_.size());
-  for (std::size_t l = 0; l < key.size(); ++l) {
-    local[l] = local_[key[l].second];
-    stencil[l] = stencil_[key[l].second];
-  }
+  for (std::size_t l = 0; l < key.size(); ++l) local[l] = local_[key[l].second];
   local_.swap(local);
-  stencil_.swap(stencil);
+  std::vector<FlatStencil> stencil(local_.size());
+  for (auto& st : stencil_) {
+    for (std::size_t l = 0; l < key.size(); ++l) stencil[l] = st[key[l].second];
+    st.swap(stencil);
+  }
 }
 
 void ImmersedBoundary::check_shape(const Velocity& u) const {
@@ -118,10 +123,9 @@ void ImmersedBoundary::check_shape(const Velocity& u) const {
 
 void ImmersedBoundary::interpolate(const Velocity& u) {
   check_shape(u);
-  for (std::size_t l = 0; l < local_.size(); ++l) {
-    const std::size_t h = local_[l];
-    stencil_[l].interpolate(u, &values_[3 * h]);
-  }
+  // One component at a time: each pass walks one field.
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t l = 0; l < local_.size(); ++l) values_[3 * local_[l] + c] = stencil_[c][l].interpolate(u[int(c)]);
   shared_.reduce(values_);
 }
 
@@ -145,16 +149,17 @@ void ImmersedBoundary::apply(Velocity& u, double dt_sub, double time) {
         for (int c = 0; c < 3; ++c) values_[3 * h + c] = markers_.velocity[h][c] - values_[3 * h + c];
     }
     // û += Δt_r ΔQ_h δ ΔV_h = Δt_r ΔQ_h φφφ A_h/Δ²  (all markers' interpolations came first)
-    for (std::size_t l = 0; l < local_.size(); ++l) {
-      const std::size_t h = local_[l];
-      const double scale = markers_.area[h] * dv_over_h3;
+    for (std::size_t c = 0; c < 3; ++c)  // one field per pass
+      for (std::size_t l = 0; l < local_.size(); ++l) {
+        const std::size_t h = local_[l];
+        stencil_[c][l].spread(u[int(c)], values_[3 * h + c] * (markers_.area[h] * dv_over_h3));
+      }
+    for (std::size_t h : local_) {
       const double dv = markers_.area[h] * grid_.spacing;  // ΔV_h = A_h Δ
-      const double* du = &values_[3 * h];                    // Δt_r ΔQ_h
-      const double amplitude[3] = {du[0] * scale, du[1] * scale, du[2] * scale};
-      stencil_[l].spread(u, amplitude);
       for (int c = 0; c < 3; ++c) {
-        q_[h][c] += du[c] / dt_sub;
-        if (owner_[h]) impulse_[h][c] += rho_ * dv * du[c];
+        const double du = values_[3 * h + std::size_t(c)];  // Δt_r ΔQ_h
+        q_[h][c] += du / dt_sub;
+        if (owner_[h]) impulse_[h][c] += rho_ * dv * du;
       }
     }
   }

@@ -113,7 +113,7 @@ class ImmersedBoundary final : public ForcingHook {
   MarkerSet markers_;
   std::vector<Vec3> forcing_x_;                       // X_h − r_d n̂_h
   std::vector<std::size_t> local_;                    // markers touching this block, by cell
-  std::vector<VelocityStencil> stencil_;             // per local marker, all three components
+  std::array<std::vector<FlatStencil>, 3> stencil_;  // per component, per local marker
   std::vector<char> touches_, owner_;                 // per marker
   SharedSum shared_;
   std::vector<double> values_;  // 3 per marker: interpolated velocity, then V − Û

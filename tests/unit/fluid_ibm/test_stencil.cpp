@@ -1,4 +1,4 @@
-// VelocityStencil (the forcing loops' layout) against DeltaStencil (the reference kernel): on a
+// FlatStencil (the forcing loops' layout) against DeltaStencil (the reference kernel): on a
 // block that is part of a larger grid (offset, points owned by other blocks), with walls and
 // periodic wraps, for points anywhere in and near the block, interpolation and spreading of the
 // three velocity components give the same numbers to the last bit (same terms, same order).
@@ -34,7 +34,7 @@ void fill(Velocity& u, std::mt19937& rng) {
 
 }  // namespace
 
-TEST(VelocityStencil, SameAsDeltaStencilToTheBit) {
+TEST(FlatStencil, SameAsDeltaStencilToTheBit) {
   for (const bool periodic_x : {true, false}) {
     const Grid g = block();
     const std::array<bool, 3> periodic{periodic_x, false, true};
@@ -46,28 +46,22 @@ TEST(VelocityStencil, SameAsDeltaStencilToTheBit) {
     int touching = 0, partial = 0;
     for (int n = 0; n < 2000; ++n) {
       const std::array<double, 3> p{x(rng), y(rng), z(rng)};
-      const VelocityStencil st = velocity_stencil(g, periodic, p);
-      std::array<DeltaStencil, 3> ds;
-      bool any = false, all_points = true;
-      for (int c = 0; c < 3; ++c) {
-        ds[c] = delta_stencil(g, periodic, p, c);
-        any = any || ds[c].touches;
-        for (const auto& dir : ds[c].index)
-          for (int i : dir) all_points = all_points && i >= 0;
-      }
-      ASSERT_EQ(st.touches, any);
-      if (!any) continue;
-      touching += 1;
-      partial += !all_points;
-      double got[3];
-      st.interpolate(u, got);
-      for (int c = 0; c < 3; ++c) EXPECT_EQ(got[c], ds[c].interpolate(u[c])) << n << " component " << c;
       const double amp[3] = {0.3 + 1e-3 * n, -0.7, 1.1};
-      st.spread(fast, amp);
-      for (int c = 0; c < 3; ++c) ds[c].spread(ref[c], amp[c]);
+      for (int c = 0; c < 3; ++c) {
+        const DeltaStencil ds = delta_stencil(g, periodic, p, c);
+        const FlatStencil st = flat_stencil(ds, g);
+        bool all_points = true;
+        for (const auto& dir : ds.index)
+          for (int i : dir) all_points = all_points && i >= 0;
+        touching += ds.touches;
+        partial += ds.touches && !all_points;
+        EXPECT_EQ(st.interpolate(u[c]), ds.interpolate(u[c])) << n << " component " << c;
+        st.spread(fast[c], amp[c]);
+        ds.spread(ref[c], amp[c]);
+      }
     }
-    EXPECT_GT(touching, 500);
-    EXPECT_GT(partial, 200);  // many supports are cut by walls or the block's sides
+    EXPECT_GT(touching, 1500);
+    EXPECT_GT(partial, 600);  // many supports are cut by walls or the block's sides
     for (int c = 0; c < 3; ++c)
       for (std::size_t q = 0; q < u[c].size(); ++q) ASSERT_EQ(fast[c].data()[q], ref[c].data()[q]) << c << " " << q;
   }
