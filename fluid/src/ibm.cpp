@@ -19,13 +19,18 @@ IbmSettings read_ibm_settings(const fsi::config::Table& t) {
 
 namespace {
 
-// True when the cell holding x (clamped into a non-periodic domain, wrapped in a periodic one)
-// is this rank's: exactly one rank owns each marker.
+// Global 0-based cell index along d of the cell holding x (clamped into a non-periodic domain,
+// wrapped in a periodic one).
+long global_cell(const Grid& g, const std::array<bool, 3>& periodic, const Vec3& x, int d) {
+  const int n = g.n_global[d];
+  const long c = long(std::floor(x[d] / g.spacing));
+  return periodic[d] ? ((c % n) + n) % n : std::clamp<long>(c, 0, n - 1);
+}
+
+// True when the cell holding x is this rank's: exactly one rank owns each marker.
 bool owns_cell(const Grid& g, const std::array<bool, 3>& periodic, const Vec3& x) {
   for (int d = 0; d < 3; ++d) {
-    const int n = g.n_global[d];
-    long c = long(std::floor(x[d] / g.spacing));  // 0-based cell
-    c = periodic[d] ? ((c % n) + n) % n : std::clamp<long>(c, 0, n - 1);
+    const long c = global_cell(g, periodic, x, d);
     if (c < g.offset[d] || c >= g.offset[d] + g.n_local[d]) return false;
   }
   return true;
@@ -90,25 +95,23 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
 }
 
 void ImmersedBoundary::order_by_cell() {
-  // Key: the global cell of the forcing point, z slowest (the fields' layout), wrapped like
-  // owns_cell(); ties keep the marker order. The same on every decomposition, so each grid point
+  // Key: the global cell of the forcing point, z slowest (the fields' layout); ties keep the
+  // marker order. The same on every decomposition, so each grid point
   // receives its spread contributions in the same order on any rank count.
-  std::vector<std::pair<long long, std::size_t>> key(local_.size());
+  auto& key = order_key_;  // members: no allocation once sized (set_markers runs every window)
+  key.resize(local_.size());
   for (std::size_t l = 0; l < local_.size(); ++l) {
     long long k = 0;
-    for (int d = 2; d >= 0; --d) {
-      const int n = grid_.n_global[d];
-      long c = long(std::floor(forcing_x_[local_[l]][d] / grid_.spacing));
-      c = periodic_[d] ? ((c % n) + n) % n : std::clamp<long>(c, 0, n - 1);
-      k = k * n + c;
-    }
+    for (int d = 2; d >= 0; --d) k = k * grid_.n_global[d] + global_cell(grid_, periodic_, forcing_x_[local_[l]], d);
     key[l] = {k, l};
   }
   std::sort(key.begin(), key.end());
-  std::vector<std::size_t> local(local_.size());
+  auto& local = local_scratch_;
+  local.resize(local_.size());
   for (std::size_t l = 0; l < key.size(); ++l) local[l] = local_[key[l].second];
   local_.swap(local);
-  std::vector<FlatStencil> stencil(local_.size());
+  auto& stencil = stencil_scratch_;
+  stencil.resize(local_.size());
   for (auto& st : stencil_) {
     for (std::size_t l = 0; l < key.size(); ++l) stencil[l] = st[key[l].second];
     st.swap(stencil);

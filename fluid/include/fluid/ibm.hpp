@@ -22,6 +22,7 @@
 
 #include <array>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "fluid/grid.hpp"
@@ -114,6 +115,9 @@ class ImmersedBoundary final : public ForcingHook {
   std::vector<Vec3> forcing_x_;                       // X_h − r_d n̂_h
   std::vector<std::size_t> local_;                    // markers touching this block, by cell
   std::array<std::vector<FlatStencil>, 3> stencil_;  // per component, per local marker
+  std::vector<std::pair<long long, std::size_t>> order_key_;  // order_by_cell() scratch
+  std::vector<std::size_t> local_scratch_;
+  std::vector<FlatStencil> stencil_scratch_;
   std::vector<char> touches_, owner_;                 // per marker
   SharedSum shared_;
   std::vector<double> values_;  // 3 per marker: interpolated velocity, then V − Û
