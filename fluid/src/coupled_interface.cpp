@@ -194,6 +194,10 @@ void CoupledInterface::write_checkpoint(const std::filesystem::path& file) const
   put(out, previous_id_);
   put(out, previous_velocity_);
   fsi::write_file_atomic(file, out);
+  // Every rank's file is in place before any rank reports the checkpoint written: the coupler
+  // lists the checkpoint directory (sizes, checksums) as soon as rank 0 answers, and a rank still
+  // writing leaves a temporary file there that is gone by the time it is read.
+  MPI_Barrier(driver_.comm());
 }
 
 void CoupledInterface::read_checkpoint(const std::filesystem::path& file) {

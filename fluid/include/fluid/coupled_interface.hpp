@@ -51,7 +51,7 @@ class CoupledInterface {
   // number of ranks starts the warm start afresh, so it is then not bitwise).
   void save();
   void restore();
-  void write_checkpoint(const std::filesystem::path& file) const;
+  void write_checkpoint(const std::filesystem::path& file) const;  // collective: returns when all ranks wrote
   void read_checkpoint(const std::filesystem::path& file);
   // Phase setting fluid.frozen_markers.
   void set_frozen(bool frozen) { settings_.frozen_markers = frozen; }
