@@ -19,13 +19,18 @@ IbmSettings read_ibm_settings(const fsi::config::Table& t) {
 
 namespace {
 
-// True when the cell holding x (clamped into a non-periodic domain, wrapped in a periodic one)
-// is this rank's: exactly one rank owns each marker.
+// Global 0-based cell index along d of the cell holding x (clamped into a non-periodic domain,
+// wrapped in a periodic one).
+long global_cell(const Grid& g, const std::array<bool, 3>& periodic, const Vec3& x, int d) {
+  const int n = g.n_global[d];
+  const long c = long(std::floor(x[d] / g.spacing));
+  return periodic[d] ? ((c % n) + n) % n : std::clamp<long>(c, 0, n - 1);
+}
+
+// True when the cell holding x is this rank's: exactly one rank owns each marker.
 bool owns_cell(const Grid& g, const std::array<bool, 3>& periodic, const Vec3& x) {
   for (int d = 0; d < 3; ++d) {
-    const int n = g.n_global[d];
-    long c = long(std::floor(x[d] / g.spacing));  // 0-based cell
-    c = periodic[d] ? ((c % n) + n) % n : std::clamp<long>(c, 0, n - 1);
+    const long c = global_cell(g, periodic, x, d);
     if (c < g.offset[d] || c >= g.offset[d] + g.n_local[d]) return false;
   }
   return true;
@@ -55,21 +60,22 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
   touches_.assign(n, 0);
   owner_.assign(n, 0);
   local_.clear();
-  stencil_.clear();
+  for (auto& st : stencil_) st.clear();
   for (std::size_t h = 0; h < n; ++h) {
     for (int d = 0; d < 3; ++d) forcing_x_[h][d] = m.position[h][d] - rd * m.normal[h][d];
     std::array<DeltaStencil, 3> st;
     bool any = false;
     for (int c = 0; c < 3; ++c) {
-      st[c] = delta_stencil(grid_, periodic_, forcing_x_[h], c);
-      any = any || st[c].touches;
+      st[std::size_t(c)] = delta_stencil(grid_, periodic_, forcing_x_[h], c);
+      any = any || st[std::size_t(c)].touches;
     }
     owner_[h] = owns_cell(grid_, periodic_, forcing_x_[h]);
     if (!any) continue;
     touches_[h] = 1;
     local_.push_back(h);
-    stencil_.push_back(st);
+    for (std::size_t c = 0; c < 3; ++c) stencil_[c].push_back(flat_stencil(st[c], grid_));
   }
+  order_by_cell();
   shared_.set_items(touches_, 3);
   values_.assign(3 * n, 0.0);
   // Keep the warm start when the markers are the same ones (a moving body), else start at zero.
@@ -88,16 +94,47 @@ void ImmersedBoundary::set_markers(const MarkerSet& m) {
   elapsed_ = 0.0;
 }
 
-void ImmersedBoundary::interpolate(const Velocity& u) {
+void ImmersedBoundary::order_by_cell() {
+  // Key: the global cell of the forcing point, z slowest (the fields' layout); ties keep the
+  // marker order. The same on every decomposition, so each grid point
+  // receives its spread contributions in the same order on any rank count.
+  auto& key = order_key_;  // members: no allocation once sized (set_markers runs every window)
+  key.resize(local_.size());
   for (std::size_t l = 0; l < local_.size(); ++l) {
-    const std::size_t h = local_[l];
-    for (int c = 0; c < 3; ++c) values_[3 * h + c] = stencil_[l][c].interpolate(u[c]);
+    long long k = 0;
+    for (int d = 2; d >= 0; --d) k = k * grid_.n_global[d] + global_cell(grid_, periodic_, forcing_x_[local_[l]], d);
+    key[l] = {k, l};
   }
+  std::sort(key.begin(), key.end());
+  auto& local = local_scratch_;
+  local.resize(local_.size());
+  for (std::size_t l = 0; l < key.size(); ++l) local[l] = local_[key[l].second];
+  local_.swap(local);
+  auto& stencil = stencil_scratch_;
+  stencil.resize(local_.size());
+  for (auto& st : stencil_) {
+    for (std::size_t l = 0; l < key.size(); ++l) stencil[l] = st[key[l].second];
+    st.swap(stencil);
+  }
+}
+
+void ImmersedBoundary::check_shape(const Velocity& u) const {
+  const Field& f = u[0];
+  if (f.nx() != grid_.n_local[0] || f.ny() != grid_.n_local[1] || f.nz() != grid_.n_local[2])
+    throw std::logic_error("ImmersedBoundary: velocity field is not shaped like this rank's block");
+}
+
+void ImmersedBoundary::interpolate(const Velocity& u) {
+  check_shape(u);
+  // One component at a time: each pass walks one field.
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t l = 0; l < local_.size(); ++l) values_[3 * local_[l] + c] = stencil_[c][l].interpolate(u[int(c)]);
   shared_.reduce(values_);
 }
 
 void ImmersedBoundary::apply(Velocity& u, double dt_sub, double time) {
   const double dv_over_h3 = 1.0 / (grid_.spacing * grid_.spacing);  // ΔV_h/(A_h Δ³) = 1/Δ²
+  check_shape(u);
   // Substep r of the step starting at `time` (the Stepper passes the step's start time).
   substep_ = (time == substep_time_ && substep_ < 2) ? substep_ + 1 : 0;
   substep_time_ = time;
@@ -115,13 +152,15 @@ void ImmersedBoundary::apply(Velocity& u, double dt_sub, double time) {
         for (int c = 0; c < 3; ++c) values_[3 * h + c] = markers_.velocity[h][c] - values_[3 * h + c];
     }
     // û += Δt_r ΔQ_h δ ΔV_h = Δt_r ΔQ_h φφφ A_h/Δ²  (all markers' interpolations came first)
-    for (std::size_t l = 0; l < local_.size(); ++l) {
-      const std::size_t h = local_[l];
-      const double scale = markers_.area[h] * dv_over_h3;
+    for (std::size_t c = 0; c < 3; ++c)  // one field per pass
+      for (std::size_t l = 0; l < local_.size(); ++l) {
+        const std::size_t h = local_[l];
+        stencil_[c][l].spread(u[int(c)], values_[3 * h + c] * (markers_.area[h] * dv_over_h3));
+      }
+    for (std::size_t h : local_) {
       const double dv = markers_.area[h] * grid_.spacing;  // ΔV_h = A_h Δ
       for (int c = 0; c < 3; ++c) {
-        const double du = values_[3 * h + c];  // Δt_r ΔQ_h
-        stencil_[l][c].spread(u[c], du * scale);
+        const double du = values_[3 * h + std::size_t(c)];  // Δt_r ΔQ_h
         q_[h][c] += du / dt_sub;
         if (owner_[h]) impulse_[h][c] += rho_ * dv * du;
       }

@@ -22,12 +22,14 @@
 
 #include <array>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "fluid/grid.hpp"
 #include "fluid/ibm_delta.hpp"
 #include "fluid/ibm_markers.hpp"
 #include "fluid/ibm_shared_sum.hpp"
+#include "fluid/ibm_stencil.hpp"
 #include "fluid/settings.hpp"
 #include "fluid/state.hpp"
 #include "fluid/step.hpp"
@@ -101,6 +103,8 @@ class ImmersedBoundary final : public ForcingHook {
 
  private:
   void interpolate(const Velocity& u);  // values_ ← Û at the local markers (totals)
+  void order_by_cell();  // local_ and stencil_ in the order of the forcing points' cells (locality)
+  void check_shape(const Velocity& u) const;  // the stencils' offsets assume this rank's block
 
   Grid grid_;
   std::array<bool, 3> periodic_{};
@@ -109,8 +113,11 @@ class ImmersedBoundary final : public ForcingHook {
   IbmSettings settings_;
   MarkerSet markers_;
   std::vector<Vec3> forcing_x_;                       // X_h − r_d n̂_h
-  std::vector<std::size_t> local_;                    // markers touching this block, ascending
-  std::vector<std::array<DeltaStencil, 3>> stencil_;  // per local marker and component
+  std::vector<std::size_t> local_;                    // markers touching this block, by cell
+  std::array<std::vector<FlatStencil>, 3> stencil_;  // per component, per local marker
+  std::vector<std::pair<long long, std::size_t>> order_key_;  // order_by_cell() scratch
+  std::vector<std::size_t> local_scratch_;
+  std::vector<FlatStencil> stencil_scratch_;
   std::vector<char> touches_, owner_;                 // per marker
   SharedSum shared_;
   std::vector<double> values_;  // 3 per marker: interpolated velocity, then V − Û
