@@ -31,11 +31,23 @@ void NormalProbe::probe(const FluidState& s, const MarkerSet& m) {
   const int flow = sampler_.flow_dir();
   for (std::size_t q = 0; q < n; ++q) {
     double* v = &values_[q * kWidth];
+    // The 8 points take 2 coordinates per direction: their stencils share 2 × 2 triples per
+    // direction ([bit][face]), 12 instead of 96.
+    DeltaTriple triple[3][2][2];
+    for (int d = 0; d < 3; ++d)
+      for (int b = 0; b < 2; ++b) {
+        const double xd = m.position[q][d] + length_ * m.normal[q][d] + (b ? 0.5 : -0.5) * h;
+        for (int face = 0; face < 2; ++face) triple[d][b][face] = delta_triple(grid_, periodic_[d], xd, d, face);
+      }
     for (int k = 0; k < kPoints; ++k) {
       Vec3 x;
       for (int d = 0; d < 3; ++d)
         x[d] = m.position[q][d] + length_ * m.normal[q][d] + ((k >> d) & 1 ? 0.5 : -0.5) * h;
-      const DeltaStencil sp = delta_stencil(grid_, periodic_, x, -1);
+      // stagger c (−1 = centre): direction d takes its face triple when d == c
+      auto stencil = [&](int c) {
+        return delta_stencil(triple[0][k & 1][c == 0], triple[1][(k >> 1) & 1][c == 1], triple[2][(k >> 2) & 1][c == 2]);
+      };
+      const DeltaStencil sp = stencil(-1);
       if (sp.touches) {
         touches_[q] = 1;
         v[4 * k] = sp.interpolate(s.p);
@@ -43,7 +55,7 @@ void NormalProbe::probe(const FluidState& s, const MarkerSet& m) {
         if (sampler_.owns(x)) v[4 * k] += dpdx * x[flow];
       }
       for (int c = 0; c < 3; ++c) {
-        const DeltaStencil su = delta_stencil(grid_, periodic_, x, c);
+        const DeltaStencil su = stencil(c);
         if (su.touches) {
           touches_[q] = 1;
           v[4 * k + 1 + c] = su.interpolate(s.vel[c]);

@@ -60,6 +60,18 @@ struct DeltaStencil {
   }
 };
 
+// One direction d of a stencil: the 3 local indices (−1: another rank's, or outside) and weights
+// for the coordinate x (m) along d of a quantity on the faces normal to d (`face`) or at cell
+// centres; any = some point is this rank's. Stencils of points that share coordinates (the normal
+// probe's 2×2×2 points) share their triples.
+struct DeltaTriple {
+  std::array<int, 3> index{};
+  std::array<double, 3> weight{};
+  bool any = false;
+};
+DeltaTriple delta_triple(const Grid& grid, bool periodic, double x, int d, bool face);
+DeltaStencil delta_stencil(const DeltaTriple& x, const DeltaTriple& y, const DeltaTriple& z);
+
 // The stencil of point x (m, any periodic image) for a quantity at `staggered` (−1 = centre,
 // 0..2 = faces of that component). Periodic directions wrap.
 DeltaStencil delta_stencil(const Grid& grid, const std::array<bool, 3>& periodic,
