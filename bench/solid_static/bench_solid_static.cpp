@@ -8,7 +8,8 @@
 // --dyn_steps steps). Prints `name: value unit`; times are wall clock, median [min, max] of
 // --repeats, CPU time alongside.
 // Usage: bench_solid_static [--nx 48 --ny 64 --nz 64] [--spacing 1.5625e-3] [--repeats 5]
-//                           [--tol 1e-6] [--dyn_steps 10]
+//                           [--tol 1e-6] [--dyn_steps 10] [--cheb 3]
+// --cheb k adds newton_cg with the Chebyshev polynomial preconditioner of degree k (0: off).
 #include <mpi.h>
 
 #include <algorithm>
@@ -45,8 +46,9 @@ void print(const char* name, const std::vector<double>& v, const char* unit) {
               *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
 }
 
-SolidParams block(int nx, int ny, int nz, double h, QuasiStaticParams::Method method, double tol) {
+SolidParams block(int nx, int ny, int nz, double h, QuasiStaticParams::Method method, double tol, int cheb = 0) {
   SolidParams p;
+  p.qs.chebyshev_degree = cheb;
   p.spacing = h;
   p.breaking = false;
   p.quasi_static = true;
@@ -81,7 +83,7 @@ void load(QuasiStatic& qs, const SolidModel& m, double scale, double lx, double 
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
-  int nx = 48, ny = 64, nz = 64, repeats = 5, dyn_steps = 10;
+  int nx = 48, ny = 64, nz = 64, repeats = 5, dyn_steps = 10, cheb = 3;
   double h = 1.5625e-3, tol = 1e-6;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -92,18 +94,23 @@ int main(int argc, char** argv) {
     if (a == "--repeats") repeats = std::atoi(argv[i + 1]);
     if (a == "--tol") tol = std::atof(argv[i + 1]);
     if (a == "--dyn_steps") dyn_steps = std::atoi(argv[i + 1]);
+    if (a == "--cheb") cheb = std::atoi(argv[i + 1]);
   }
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   const double lx = nx * h, ly = ny * h, lz = nz * h;
-  const char* names[2] = {"newton_cg", "adr"};
+  // newton_cg (block-Jacobi CG), newton_cg_cheb (Chebyshev polynomial preconditioner of
+  // degree --cheb, 0 = skip), adr.
+  const std::string cheb_name = "newton_cg_cheb" + std::to_string(cheb);
+  const char* names[3] = {"newton_cg", cheb_name.c_str(), "adr"};
   std::vector<double> cold_wall_cg, warm_wall_cg, cold_cpu_cg, warm_cpu_cg;
-  for (int k = 0; k < 2; ++k) {
-    const auto method = k == 0 ? QuasiStaticParams::Method::NewtonCg : QuasiStaticParams::Method::Adr;
+  for (int k = 0; k < 3; ++k) {
+    if (k == 1 && cheb <= 0) continue;
+    const auto method = k < 2 ? QuasiStaticParams::Method::NewtonCg : QuasiStaticParams::Method::Adr;
     Sample cold, warm;
-    const int reps = k == 0 ? repeats : std::max(1, repeats / 5);  // ADR: slower, fewer repeats
+    const int reps = k < 2 ? repeats : std::max(1, repeats / 5);  // ADR: slower, fewer repeats
     for (int r = 0; r < reps; ++r) {
-      SolidModel m(block(nx, ny, nz, h, method, tol), MPI_COMM_WORLD);
+      SolidModel m(block(nx, ny, nz, h, method, tol, k == 1 ? cheb : 0), MPI_COMM_WORLD);
       QuasiStatic qs(m);
       load(qs, m, 1.0, lx, ly, lz);
       MPI_Barrier(MPI_COMM_WORLD);

@@ -34,6 +34,12 @@ class NewtonCg final : public EquilibriumSolver {
       q_[std::size_t(c)].assign(no, 0.0);
       du_[std::size_t(c)].assign(no, 0.0);
       p_[std::size_t(c)].assign(nl, 0.0);
+      if (m.params.qs.chebyshev_degree > 0) {
+        cr_[std::size_t(c)].assign(no, 0.0);
+        cq_[std::size_t(c)].assign(no, 0.0);
+        cz_[std::size_t(c)].assign(no, 0.0);
+        cd_[std::size_t(c)].assign(nl, 0.0);
+      }
     }
   }
 
@@ -50,13 +56,18 @@ class NewtonCg final : public EquilibriumSolver {
           for (std::size_t c = 0; c < 6; ++c) shift6_[6 * i + c] = kShift * bond6_[6 * i + c];
       }
       blocks_from_bonds();
+      if (m_.params.qs.chebyshev_degree > 0) estimate_lambda_max();
     }
+    out.passes += cheb_passes_;  // (the power iteration of a rebuilt preconditioner)
+    cheb_passes_ = 0;
     double rn = 0.0, ref = 0.0;
     if (start_solve(m_, forces_, r_, out, rn, ref)) return out;
     const std::size_t no = std::size_t(m_.n_own);
     while (rn > tol * ref && out.passes < max_passes) {
       const double eta = std::clamp(0.3 * tol * ref / rn, 1e-3, 0.5);
       out.passes += cg(eta, max_passes - out.passes);
+      out.passes += cheb_passes_;
+      cheb_passes_ = 0;
       // Backtracking: the residual's 2-norm may rise on a good step (a slender beam's first
       // step raises it ~25x; the iteration then converges), but a step that multiplies it by
       // more than kGrowth (large rotations of a damaged body, where the reference tangent is
@@ -99,7 +110,21 @@ class NewtonCg final : public EquilibriumSolver {
   }
 
  private:
-  void precondition(const Field& in, Field& out) const {
+  // out = (K [+ contact] + shift) in; in has ghost slots (n_local), exchanged here.
+  void apply(Field& in, Field& out) {
+    apply_bond_stiffness(m_, {in[0].data(), in[1].data(), in[2].data()}, {out[0].data(), out[1].data(), out[2].data()});
+    if (contact_)
+      add_contact_stiffness(m_, {in[0].data(), in[1].data(), in[2].data()}, {out[0].data(), out[1].data(), out[2].data()});
+    for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+      const double* a = &shift6_[6 * i];  // kShift D_i on damaged particles
+      const double x = in[0][i], y = in[1][i], z = in[2][i];
+      out[0][i] += a[0] * x + a[3] * y + a[4] * z;
+      out[1][i] += a[3] * x + a[1] * y + a[5] * z;
+      out[2][i] += a[4] * x + a[5] * y + a[2] * z;
+    }
+  }
+
+  void block_jacobi(const Field& in, Field& out) const {
     for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
       const double* a = &inv6_[6 * i];
       const double x = in[0][i], y = in[1][i], z = in[2][i];
@@ -107,6 +132,75 @@ class NewtonCg final : public EquilibriumSolver {
       out[1][i] = a[3] * x + a[1] * y + a[5] * z;
       out[2][i] = a[4] * x + a[5] * y + a[2] * z;
     }
+  }
+
+  // Block-Jacobi (degree 0), or the Chebyshev polynomial of degree k in A = D⁻¹K on
+  // [λ_max/ratio, λ_max] (Saad, Iterative Methods, Alg. 12.1, from z = 0): z = p(A) D⁻¹ in, a
+  // fixed SPD operator; k − 1 operator passes (counted in cheb_passes_).
+  void precondition(const Field& in, Field& out) {
+    block_jacobi(in, out);
+    const int k = m_.params.qs.chebyshev_degree;
+    if (k <= 0) return;
+    const std::size_t no = std::size_t(m_.n_own);
+    const double beta = lambda_max_, alpha = beta / m_.params.qs.chebyshev_ratio;
+    const double theta = 0.5 * (beta + alpha), delta = 0.5 * (beta - alpha), sigma = theta / delta;
+    double rho = 1.0 / sigma;
+    // cr_ = D⁻¹ (in − K z) (preconditioned residual), cd_ = direction; z in out.
+    for (std::size_t c = 0; c < 3; ++c)
+      for (std::size_t i = 0; i < no; ++i) {
+        cr_[c][i] = out[c][i];
+        cd_[c][i] = out[c][i] / theta;
+        out[c][i] = 0.0;
+      }
+    for (int j = 0; j < k; ++j) {
+      for (std::size_t c = 0; c < 3; ++c)
+        for (std::size_t i = 0; i < no; ++i) out[c][i] += cd_[c][i];
+      if (j == k - 1) break;
+      apply(cd_, cq_);
+      ++cheb_passes_;
+      block_jacobi(cq_, cz_);
+      const double rho_new = 1.0 / (2.0 * sigma - rho);
+      for (std::size_t c = 0; c < 3; ++c)
+        for (std::size_t i = 0; i < no; ++i) {
+          cr_[c][i] -= cz_[c][i];
+          cd_[c][i] = rho_new * rho * cd_[c][i] + 2.0 * rho_new / delta * cr_[c][i];
+        }
+      rho = rho_new;
+    }
+  }
+
+  // λ_max of D⁻¹K by power iteration (kPowerIterations passes, counted), × 1.05.
+  void estimate_lambda_max() {
+    const std::size_t no = std::size_t(m_.n_own);
+    for (std::size_t c = 0; c < 3; ++c)
+      for (std::size_t i = 0; i < no; ++i) cd_[c][i] = m_.motion[i] == Motion::Free ? 1.0 + 0.1 * double((std::size_t(m_.gid[i]) * 7 + c * 3) % 11) : 0.0;
+    double lam = 0.0;
+    for (int it = 0; it < kPowerIterations; ++it) {
+      apply(cd_, cq_);
+      ++cheb_passes_;
+      block_jacobi(cq_, cz_);
+      // Rayleigh quotient in the D inner product: (d, K d) / (d, D d) ≈ (d·Kd)/(d·D d).
+      double loc[2] = {0.0, 0.0};
+      for (std::size_t i = 0; i < no; ++i) {
+        const double* a = &diag6_[6 * i];
+        const double x = cd_[0][i], y = cd_[1][i], z = cd_[2][i];
+        loc[0] += x * cq_[0][i] + y * cq_[1][i] + z * cq_[2][i];
+        loc[1] += x * (a[0] * x + a[3] * y + a[4] * z) + y * (a[3] * x + a[1] * y + a[5] * z) +
+                  z * (a[4] * x + a[5] * y + a[2] * z);
+      }
+      double g[2];
+      MPI_Allreduce(loc, g, 2, MPI_DOUBLE, MPI_SUM, m_.comm);
+      lam = g[1] > 0.0 ? g[0] / g[1] : 0.0;
+      double nrm = 0.0;
+      for (std::size_t c = 0; c < 3; ++c)
+        for (std::size_t i = 0; i < no; ++i) nrm = std::max(nrm, std::fabs(cz_[c][i]));
+      nrm = std::max(nrm, 1e-300);
+      double gn = 0.0;
+      MPI_Allreduce(&nrm, &gn, 1, MPI_DOUBLE, MPI_MAX, m_.comm);
+      for (std::size_t c = 0; c < 3; ++c)
+        for (std::size_t i = 0; i < no; ++i) cd_[c][i] = cz_[c][i] / gn;
+    }
+    lambda_max_ = 1.05 * lam;
   }
 
   double dot(const Field& a, const Field& b) const {
@@ -138,19 +232,10 @@ class NewtonCg final : public EquilibriumSolver {
     const double stop2 = eta * eta * dot(res_, res_);
     long it = 0;
     while (it < budget) {
-      apply_bond_stiffness(m_, {p_[0].data(), p_[1].data(), p_[2].data()}, {q_[0].data(), q_[1].data(), q_[2].data()});
-      if (contact_)
-        add_contact_stiffness(m_, {p_[0].data(), p_[1].data(), p_[2].data()}, {q_[0].data(), q_[1].data(), q_[2].data()});
+      apply(p_, q_);
       ++it;
       double loc[1] = {0.0};
-      for (std::size_t i = 0; i < no; ++i) {
-        const double* a = &shift6_[6 * i];  // kShift D_i on damaged particles
-        const double x = p_[0][i], y = p_[1][i], z = p_[2][i];
-        q_[0][i] += a[0] * x + a[3] * y + a[4] * z;
-        q_[1][i] += a[3] * x + a[1] * y + a[5] * z;
-        q_[2][i] += a[4] * x + a[5] * y + a[2] * z;
-        loc[0] += x * q_[0][i] + y * q_[1][i] + z * q_[2][i];
-      }
+      for (std::size_t i = 0; i < no; ++i) loc[0] += p_[0][i] * q_[0][i] + p_[1][i] * q_[1][i] + p_[2][i] * q_[2][i];
       const double pq = global_sum(m_, loc[0]);
       if (!(pq > 0.0)) break;
       const double alpha = rz / pq;
@@ -184,6 +269,10 @@ class NewtonCg final : public EquilibriumSolver {
   std::uint64_t precond_epoch_ = 0;
   std::vector<double> shift6_;  // kShift D_i for particles with a broken bond, else 0
   Field r_, res_, z_, q_, du_, p_;  // p_ has ghost slots (n_local)
+  Field cr_, cd_, cq_, cz_;          // Chebyshev scratch (cd_ with ghost slots)
+  double lambda_max_ = 2.0;
+  long cheb_passes_ = 0;
+  static constexpr int kPowerIterations = 20;
 };
 
 }  // namespace

@@ -65,9 +65,10 @@ solid_verify(qs_fragments TEST solid_qs_fragments_dynamic_np2 SCENE qs_fragments
              ARGS --set solid.quasi_static.fragments=dynamic)
 solid_verify(qs_beam TEST solid_qs_beam SCENE qs_beam TIMEOUT 180)
 solid_verify(qs_notch TEST solid_qs_notch SCENE qs_notch TIMEOUT 120)
-# Breaking order and crack paths: both orders against the dynamic run at Δ = 1 mm; the slow case
-# adds Δ = 0.5 mm (resolution independence; bench/RESULTS.md).
-solid_verify(qs_crack_path TEST solid_qs_crack_path SCENE qs_crack_path TIMEOUT 180)
+# Breaking order and crack paths: the default order against the dynamic run at Δ = 1 mm; the
+# slow case runs both orders at Δ = 1 and 0.5 mm (resolution independence; bench/RESULTS.md).
+solid_verify(qs_crack_path TEST solid_qs_crack_path SCENE qs_crack_path TIMEOUT 180
+             ARGS --set "verify.orders=[\"all\"]")
 solid_verify(qs_crack_path TEST solid_qs_crack_path_two_resolutions SCENE qs_crack_path LABELS slow TIMEOUT 3000
              ARGS --set verify.spacings=[1e-3,5e-4])
 # The quasi-static solid in the coupled loop (fsi-fluid + fsi-solid + fsi-coupler through the

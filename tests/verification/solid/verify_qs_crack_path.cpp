@@ -12,12 +12,13 @@
 //     split and verify.propagation_time (several wave transits) more.
 // The crack path: the reference midpoints of the broken bonds, least-squares line y = a + b x:
 // angle atan(b), the line's height at the notch tip (verify.notch_tip_x), the tip (largest x)
-// and the RMS scatter about the line. Checks for verify.check_order: between the first two
-// spacings, and against the dynamic run at every spacing, |Δangle| ≤ angle_tolerance (deg),
+// and the RMS scatter about the line. Checks: both orders against the dynamic run at every
+// spacing, and verify.check_order between the first two spacings: |Δangle| ≤ angle_tolerance (deg),
 // |Δheight| ≤ offset_tolerance (m), |Δtip| ≤ tip_tolerance (m). All figures of both orders
 // are written as values.
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "fsi/solid/bond_kernel.hpp"
 #include "fsi/solid/integrator.hpp"
@@ -40,6 +41,7 @@ const config::Section kVerify{
      {"propagation_time", config::Type::Real, "3e-4", "s", "dynamic: time stepped after the split"},
      {"max_steps", config::Type::Int, "200000", "", "cap on the dynamic run"},
      {"notch_tip_x", config::Type::Real, "0.015", "m", "notch tip (the path's height is taken there)"},
+     {"orders", config::Type::StringList, "[\"all\", \"most_stretched\"]", "", "the breaking orders run"},
      {"check_order", config::Type::String, "\"all\"", "", "the order checked: all | most_stretched"},
      {"angle_tolerance", config::Type::Real, "5.0", "deg", "crack angle"},
      {"offset_tolerance", config::Type::Real, "2e-3", "m", "height of the path at the notch tip"},
@@ -195,8 +197,13 @@ int main(int argc, char** argv) {
       std::string name;
       QuasiStaticParams::BreakOrder order;
     };
-    const Order orders[2] = {{"all", QuasiStaticParams::BreakOrder::All},
-                             {"most_stretched", QuasiStaticParams::BreakOrder::MostStretched}};
+    std::vector<Order> orders;
+    for (const auto& name : vt.strings("orders")) {
+      if (name != "all" && name != "most_stretched")
+        throw UserError(c.scene_file + ": verify.orders: \"" + name + "\" is neither \"all\" nor \"most_stretched\"");
+      orders.push_back({name, name == "all" ? QuasiStaticParams::BreakOrder::All
+                                            : QuasiStaticParams::BreakOrder::MostStretched});
+    }
     std::vector<Path> checked;  // check_order, per spacing
     for (std::size_t k = 0; k < spacings.size(); ++k) {
       SolidParams p = base;
@@ -225,8 +232,7 @@ int main(int argc, char** argv) {
         const Run q = quasi_static(p, o.order, pr.t_qs, vt);
         put(o.name, q);
         metrics.value(tag.str() + "_" + o.name + "_split_at_load_over_start", q.t_start / pr.t_qs);
-        if (o.name != check) continue;
-        checked.push_back(q.path);
+        if (o.name == check) checked.push_back(q.path);
         const std::string t = tag.str() + "_" + o.name + "_vs_dynamic";
         metrics.add({t + "_angle_deg", q.path.angle_deg, dyn.path.angle_deg, tol_angle, Check::Kind::AbsDiff});
         metrics.add({t + "_height_m", q.path.height, dyn.path.height, tol_h, Check::Kind::AbsDiff});

@@ -37,6 +37,10 @@ struct QuasiStaticParams {
   enum class BreakOrder { All, MostStretched } break_order = BreakOrder::All;
   double break_band = 0.02;
   bool contact_tangent = true;  // newton_cg: active contacts' normal stiffness in the operator
+  // newton_cg preconditioner: 0 = block-Jacobi; k > 0 = Chebyshev polynomial of degree k in
+  // D⁻¹K on [λ_max/chebyshev_ratio, λ_max] (measured in bench_solid_static; not a scene key).
+  int chebyshev_degree = 0;
+  double chebyshev_ratio = 30.0;
 };
 
 struct SolidParams {
