@@ -2,15 +2,18 @@
 """The quasi-static solid in the coupled loop (issue 8): fsi-fluid + fsi-solid + fsi-coupler on
 configs/verification/solid_qs_coupled.toml (the channel and cube of coupled_poiseuille_block.toml,
 the cube clamped over its two lowest particle layers and quasi-static, loaded by the sampled
-fluid tractions). serial-implicit (each window iterates at least twice, each iteration restoring
-the solid's saved state: positions, velocities, bonds, motions, the solved load): a run stopped
+fluid tractions). For serial-explicit and serial-implicit (each window iterates at least twice,
+each iteration restoring the solid's saved state: positions, velocities, bonds, motions, the
+solved load): a run stopped
 half-way and restarted from its checkpoint ends bit for bit like the uninterrupted run (marker
 positions and tractions, OUT/solid/interface_r*.csv, and the solid's numeric metrics), and the
 solid moved between the half-way stop and the end (the quasi-static solves ran).
---schemes serial-explicit,serial-implicit adds the explicit scheme: on 2026-12-21 its runs
-failed now and then in fsi-fluid's checkpoint write (rank 1's fluid_interface_r1.bin.tmp renamed
-after the coupler had moved the window's .partial folder: a race outside the solid, seen only
-with the quasi-static solid's fast windows), so the ctest runs the implicit scheme only."""
+--schemes=serial-implicit runs one scheme only.
+fsi-fluid runs on 1 rank here: with 2 ranks the runs failed now and then while writing a
+checkpoint (fsi-coupler: "cannot get file size ... window_N.partial/fluid_interface_r1.bin.tmp",
+or fsi-fluid: "cannot rename ... fluid_interface_r1.bin.tmp"): fluid/src/coupled_run.cpp
+write_checkpoint lets rank 0 answer while rank 1 may still be writing its interface file, which
+the quasi-static solid's very short windows expose (a race outside the solid, reported)."""
 import math
 import os
 import sys
@@ -23,7 +26,7 @@ import interface_csv  # noqa: E402
 
 extra = [x for x in sys.argv if x.startswith("--schemes=")]
 sys.argv = [x for x in sys.argv if not x.startswith("--schemes=")]
-schemes = extra[0].split("=", 1)[1].split(",") if extra else ["serial-implicit"]
+schemes = extra[0].split("=", 1)[1].split(",") if extra else ["serial-explicit", "serial-implicit"]
 a = args()
 r = Runner(a.root, a.bin, a.work)
 rep = Report("coupled_quasi_static", os.path.join(a.work, "metrics.json"))
