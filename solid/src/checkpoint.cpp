@@ -174,6 +174,10 @@ void read_checkpoint(SolidModel& m, const std::filesystem::path& path) {
   std::vector<Motion> mbuf(N);
   in.read(reinterpret_cast<char*>(mbuf.data()), std::streamsize(N * sizeof(Motion)));
   if (!in) throw UserError("cannot read the particle motions of " + file);
+  for (std::size_t g = 0; g < N; ++g)  // every rank reads all motions: all refuse together
+    if (std::uint8_t(mbuf[g]) > std::uint8_t(Motion::Fragment))
+      throw UserError(file + " has a damaged particle motion (value " + std::to_string(int(mbuf[g])) +
+                      " of particle " + std::to_string(g) + ")");
   for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
     m.motion[i] = mbuf[std::size_t(m.block.first) + i];
     if (m.motion[i] == Motion::Eroded) m.marker_allowed[i] = 0;
