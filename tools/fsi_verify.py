@@ -20,7 +20,7 @@ def stem(scene_path):
 
 
 # Scenes whose case is checked by a program of another name (one program, several scenes).
-SOLID_PROGRAMS = {"qs_block": "qs_equilibrium", "qs_cantilever": "qs_equilibrium"}
+SOLID_PROGRAMS = {"qs_block": "qs_equilibrium", "qs_cantilever": "qs_equilibrium", "qs_contact": "qs_equilibrium"}
 
 
 def solid_program(scene_path, doc, bindir):

@@ -40,6 +40,9 @@ SCENES = {
     V + "solid_run.toml": ([], [], False),
     # the solid verification programs in full, as their ctests (3-10 s each)
     V + "solid_wave.toml": ([], [], True),
+    V + "solid_qs_contact.toml": ([], [], True),
+    V + "solid_qs_crack_path.toml": (['verify.orders=["all"]'], [], True),
+    V + "solid_qs_coupled.toml": (["run.end_time=0.1"], [], False),
     V + "solid_energy.toml": ([], [], True),
     V + "solid_static.toml": ([], [], True),
     V + "solid_fracture_energy.toml": ([], [], True),
