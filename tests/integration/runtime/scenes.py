@@ -2,16 +2,33 @@
 """Every scene shipped under configs/ runs through ./fsi run as the README says (shortened with
 --set where its full run is long) and exits 0 without an error line; a verification scene writes
 metrics.json whose checks pass. A scene added to configs/ without an
-entry here fails the test, so no shipped scene can break unnoticed."""
+entry here fails the test, so no shipped scene can break unnoticed.
+
+Validate-only mode (VALIDATE_ONLY): the seed's full-resolution scenes (configs/seed/, 12 files from
+tools/make_seed_scenes.py, each a 128×64×64 run of hours) cost too much to run 12 times even
+shortened; one (SEED_RUN) runs shortened like the others, the other 11 go through ./fsi run's
+whole validation chain (fsi-coupler and every participant's --check and the launcher's checks:
+tools/fsi_run.py resolve) without running, with the solid lattice coarsened (SEED_COARSE_SOLID:
+at full resolution each solid --check builds ~80k particles and their stable step, 17 s per
+scene on the shared machine, 3 min for 11); the fluid, coupling and schedule as shipped. The files
+differ only in porosity and exceedance, and the generator must reproduce every one
+(tools/make_seed_scenes.py --check)."""
+import argparse
+import contextlib
 import glob
+import io
 import json
 import os
 import re
 import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
 from fsi_testlib import ENV, Report, Runner, args  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "tools"))
+import fsi_run  # noqa: E402
 
 a = args()
 r = Runner(a.root, a.bin, a.work)
@@ -55,11 +72,45 @@ SCENES = {
     V + "coupled_sphere_array.toml": ([], [], True),
     V + "coupled_oscillating_sphere.toml": (["run.end_time=0.5"], [], True),
 }
+# the seed scenes (see the docstring): one shortened to three windows, one per phase, on a 32×16×16
+# grid with D = 2Δ_s = 0.0125 m and a ghost layer three of its particles thick; E = 1e9 kept
+SEED = "configs/seed/"
+SEED_RUN = SEED + "seed_phi065_exc001.toml"
+SEED_COARSE_SOLID = ["solid.spacing=6.25e-3", "solid.shape[0].diameter=0.0125", "solid.shape[1].min=[0.025,-0.01875,0.0]"]
+SCENES[SEED_RUN] = (["run.end_time=0.03", "schedule[1].start=0.01", "schedule[2].start=0.02", "fluid.grid=[32,16,16]",
+                     "fluid.channel.grain_diameter=0.0125", "fluid.dt=0.01", "coupling.window=0.01",
+                     "output.fields_every=0", "checkpoint.every=0"] + SEED_COARSE_SOLID, [], False)
+VALIDATE_ONLY = sorted(os.path.relpath(p, a.root) for p in glob.glob(os.path.join(a.root, SEED, "*.toml"))
+                       if os.path.relpath(p, a.root) != SEED_RUN)
+
+
+def validate(rel):
+    """(ok, text) of ./fsi run's validation chain on the scene (its solid coarsened), without running it."""
+    ns = argparse.Namespace(scene=os.path.join(a.root, rel), set=list(SEED_COARSE_SOLID), restart=None)
+    err = io.StringIO()
+    try:
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()), \
+                tempfile.TemporaryDirectory() as tmp:
+            fsi_run.resolve(ns, os.path.abspath(a.bin), tmp)
+    except SystemExit as e:
+        return False, f"exit {e.code}: {err.getvalue()}"
+    return True, err.getvalue()
+
+
+gen = subprocess.run([sys.executable, os.path.join(a.root, "tools", "make_seed_scenes.py"), "--check"],
+                     capture_output=True, text=True)
+print(f"--- tools/make_seed_scenes.py --check: exit {gen.returncode} {gen.stderr.strip()}")
+rep.check("seed_scenes_generated", 1.0 if gen.returncode == 0 else 0.0, 1.0, 0, "equal")
 shipped = sorted(os.path.relpath(p, a.root) for p in glob.glob(os.path.join(a.root, "configs", "**", "*.toml"),
                                                                 recursive=True))
 for rel in shipped:
     key = re.sub("[^a-z0-9]+", "_", os.path.splitext(os.path.basename(rel))[0].lower())
-    rep.check(f"{key}_listed", 1.0 if rel in SCENES else 0.0, 1.0, 0, "equal")
+    rep.check(f"{key}_listed", 1.0 if rel in SCENES or rel in VALIDATE_ONLY else 0.0, 1.0, 0, "equal")
+    if rel in VALIDATE_ONLY:
+        ok, text = validate(rel)
+        print(f"--- {rel}: validated, {'ok' if ok else 'REJECTED: ' + text[-2500:]}")
+        rep.check(f"{key}_validates", 1.0 if ok else 0.0, 1.0, 0, "equal")
+        continue
     if rel not in SCENES:
         continue
     sets, extra, verifies = SCENES[rel]
