@@ -22,6 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fsi_checks  # noqa: E402
 from fsi_checks import CheckError  # noqa: E402
 import fsi_verify  # noqa: E402
+import fsi_estimate  # noqa: E402
 from fsi_launch import Supervisor  # noqa: E402
 
 CHECK_TIMEOUT_S = 120  # a program's --check reads one scene; longer means it is not checking
@@ -179,6 +180,7 @@ def main():
         if rc == 0 and cases and os.path.basename(p["program"]) == "fsi-fluid":
             rc = run_fluid_verification(args, bindir, out, log, env, cases)
         sys.exit(rc)
+    fsi_estimate.announce(scene_doc)  # "estimate: N windows, ~T (fluid a, solid b)" (tools/fsi_estimate.py)
     # Control channel: an ipc socket in the run directory (loopback only); ipc paths are limited
     # to ~107 bytes, so long directories fall back to /tmp.
     sock = os.path.join(out, "control.sock")

@@ -15,3 +15,8 @@ add_test(NAME integration_porous_channel_reduced
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous_channel.py --root ${CMAKE_SOURCE_DIR}
           --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/porous_channel)
 set_tests_properties(integration_porous_channel_reduced PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)
+# The run-time estimate printed by ./fsi run (tools/fsi_estimate.py) against a reduced run's windows.
+add_test(NAME integration_porous_estimate
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/estimate_check.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/estimate)
+set_tests_properties(integration_porous_estimate PROPERTIES LABELS "integration" TIMEOUT 120 RUN_SERIAL TRUE)
