@@ -29,9 +29,11 @@ import sys
 
 # Per-unit costs, wall seconds, measured 2026-12-21 on this machine at load 8-10 (4 agents on 2
 # cores; bench/RESULTS.md, "Run-time estimate"): the demo (64 x 32 x 32) and the seed scene
-# (128 x 64 x 64, phi = 0.65), history.csv medians per phase.
-C_CELL = {"implicit": 1.34e-6, "explicit": 0.67e-6}  # s per cell per fluid step, IBM markers apart
-C_MARKER = 6.8e-6                                    # s per IBM marker per fluid step (3 RK substeps)
+# (128 x 64 x 64, phi = 0.65), the demo with explicit diffusion, history.csv medians per phase;
+# the marker cost is bench/RESULTS.md's fsi_ibm_ns_per_marker_substep (2.3 us at load 10): the
+# porous runs have markers/cells fixed by the medium, so they cannot separate it from the cells.
+C_CELL = {"implicit": 1.68e-6, "explicit": 2.4e-7}   # s per cell per fluid step, IBM markers apart
+C_MARKER = 2.3e-6                                    # s per IBM marker per fluid step (bench fsi, loaded)
 C_BOND = {False: 5.5e-9, True: 7.3e-9}               # s per directed bond per solid substep (breaking?)
 C_PARTICLE = 5.0e-7                                  # s per particle per window (diagnostics, even frozen)
 C_WINDOW = 3.4e-3                                    # s per window: coupler, exchange set-up
