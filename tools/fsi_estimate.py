@@ -18,8 +18,8 @@ faces, times the measured fraction of it that carries markers), bonds per partic
 points within m (122 at m = 3). A quasi-static solid: QS_APPLICATIONS operator applications per
 window in place of the substeps (DESIGN.md §3; not measured here).
 Grids below ~3e4 cells run cheaper per cell (the fluid's arrays in cache: 0.37× at 32 × 16 × 16),
-so the model over-estimates them up to ~3×. The per-unit costs were measured on this machine (bench/RESULTS.md, "Run-time estimate") with
-the machine shared by 4 agents: the estimate carries that load.
+so the model over-estimates them up to ~3×. The per-unit costs were measured on this machine (bench/RESULTS.md, "Run-time estimate") while 4
+agents shared it; the estimate scales them with the load average now (see LOAD_SHARE_REF).
 """
 import argparse
 import math
@@ -41,6 +41,17 @@ C_EXCHANGE = 7.3e-7                                  # s per marker per window: 
 C_DT = 0.993                                         # the solid's dt / (dt_safety Δ_s √(ρ_s/E)), contact on
 MARKER_FRACTION = 0.63                               # markers / (surface / Δ_s²), measured 0.61 and 0.65
 QS_APPLICATIONS = 100                                # operator applications per quasi-static window
+# The machine's load: a run's processes get about cores / (load + 1) of a core each, so wall costs
+# scale with share = max(1, (load + 1) / cores). The costs above were measured at share ≈ 4.5
+# (load 8-10 on 2 cores); an estimate is scaled by share_now / LOAD_SHARE_REF.
+LOAD_SHARE_REF = 4.5
+
+
+def load_share(load=None):
+    """max(1, (load + 1) / cores) for the given load average (default: the last minute's)."""
+    if load is None:
+        load = os.getloadavg()[0]
+    return max(1.0, (float(load) + 1.0) / (os.cpu_count() or 1))
 
 
 def lattice_neighbours(m):
@@ -115,10 +126,11 @@ def phases(scene, solid_name):
     return [p for p in out if p[2] > p[1]]
 
 
-def estimate(scene):
+def estimate(scene, load=None):
     """{'windows', 'fluid_s', 'solid_s', 'other_s', 'total_s', 'phases': [{name, windows, s_per_window,
     fluid_s_per_window, solid_s_per_window, substeps}], 'particles', 'markers'} of a coupled scene."""
     fluid_p, solid_p = _participants(scene)
+    scale = load_share(load) / LOAD_SHARE_REF
     window = float(scene.get("coupling", {}).get("window", 0.0))
     if window <= 0.0:
         raise ValueError("coupling.window is not a fixed positive window")
@@ -128,7 +140,7 @@ def estimate(scene):
     fdt = float(fl.get("dt", window)) or window
     fsteps = max(1, math.ceil(window / fdt - 1e-9))
     particles, markers = solid_counts(so) if solid_p else (0.0, 0.0)
-    per_fluid = fsteps * (cells * C_CELL.get(fl.get("diffusion", "explicit"), C_CELL["explicit"])
+    per_fluid = scale * fsteps * (cells * C_CELL.get(fl.get("diffusion", "explicit"), C_CELL["explicit"])
                           + markers * C_MARKER)
     bonds = lattice_neighbours(float(so.get("horizon_factor", 3.0)))
     h = float(so.get("spacing", 1.5625e-3))
@@ -139,13 +151,13 @@ def estimate(scene):
     else:
         dt = float(so.get("dt", 0.0)) or float(so.get("dt_safety", 0.8)) * C_DT * h * math.sqrt(rho / e)
         substeps = math.ceil(window / dt - 1e-9)
-    res = {"windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
+    res = {"load_share": scale * LOAD_SHARE_REF, "windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
            "markers": markers, "bonds_per_particle": bonds}
     for name, t0, t1, frozen, breaking in phases(scene, solid_p["name"] if solid_p else None):
         n = math.ceil((t1 - t0) / window - 1e-9)
         ss = 0 if frozen or not solid_p else substeps
-        per_solid = ss * particles * bonds * C_BOND[bool(breaking)] + particles * C_PARTICLE
-        other = C_WINDOW + markers * C_EXCHANGE
+        per_solid = scale * (ss * particles * bonds * C_BOND[bool(breaking)] + particles * C_PARTICLE)
+        other = scale * (C_WINDOW + markers * C_EXCHANGE)
         res["phases"].append({"name": name, "windows": n, "substeps": ss, "fluid_s_per_window": per_fluid,
                               "solid_s_per_window": per_solid, "s_per_window": per_fluid + per_solid + other})
         res["windows"] += n
@@ -166,7 +178,8 @@ def duration(s):
 
 def line(est):
     return (f"estimate: {est['windows']} windows, ~{duration(est['total_s'])} (fluid {duration(est['fluid_s'])}, "
-            f"solid {duration(est['solid_s'])}; ~{est['particles']:.3g} particles, ~{est['markers']:.3g} markers; "
+            f"solid {duration(est['solid_s'])}; at {est['load_share']:.2g} runnable per core (load); "
+            f"~{est['particles']:.3g} particles, ~{est['markers']:.3g} markers; "
             f"per window " + ", ".join(f"{p['name']} {p['s_per_window']:.3g} s" for p in est["phases"])
             + "; tools/fsi_estimate.py --check RUN_DIR compares with the run)")
 
@@ -179,14 +192,15 @@ def announce(scene):
         print(f"estimate: not available ({e})", flush=True)
 
 
-def check(run_dir):
+def check(run_dir, load=None):
     """[(phase, windows measured, measured s/window, estimated s/window, ratio)] from RUN_DIR/history.csv
-    (a running run's first windows do); measured = the mean wall_s over the phase's windows, the
+    (a running run's first windows do), the estimate at `load` (default: the last minute's, i.e.
+    the run's own for a run just finished); measured = the mean wall_s over the phase's windows, the
     run's first window left out (one-time set-up: FFTW plans, the first exchange)."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import porous_common as pc  # numpy: only for --check, not on ./fsi run's path
     scene = pc.load_scene(run_dir)
-    est = estimate(scene)
+    est = estimate(scene, load)
     h = pc.read_csv_columns(os.path.join(run_dir, "history.csv"))
     rows = []
     for i, p in enumerate(est["phases"]):
@@ -203,9 +217,10 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description="run-time estimate of a coupled scene")
     ap.add_argument("path", help="a scene (.toml), or a run directory with --check")
     ap.add_argument("--check", action="store_true", help="compare RUN_DIR's measured windows with the estimate")
+    ap.add_argument("--load", type=float, help="the machine's load average to estimate at (default: now)")
     a = ap.parse_args(argv)
     if a.check:
-        rows = check(a.path)
+        rows = check(a.path, a.load)
         if not rows:
             print(f"fsi_estimate: no windows in {a.path}/history.csv", file=sys.stderr)
             return 1
@@ -215,7 +230,7 @@ def main(argv=None):
         return 0
     import tomllib
     with open(a.path, "rb") as f:
-        print(line(estimate(tomllib.load(f))))
+        print(line(estimate(tomllib.load(f), a.load)))
     return 0
 
 

@@ -12,10 +12,13 @@ regime the per-unit costs were measured in; the model over-estimates such toy gr
   (the stable step's scaling Δ_s √(ρ_s/E) with one measured constant);
 - the measured wall time per window of every phase (history.csv wall_s, mean over the phase's
   windows but the run's first, which carries the one-time set-up) is within a factor 2 of the
-  estimate, both ways. Why 2: the per-unit costs were measured on this 2-core machine while
-  4 agents shared it (load 5–9), and the same run repeated under that load varies by up to ~1.5×
-  (bench/RESULTS.md, "Run-time estimate"); a factor 2 still catches a wrong term (a phase that
-  pays for a solid it does not step, a substep count off by the wrong power of E or Δ_s).
+  estimate at the load average right after the run, both ways. Why 2: the per-unit costs were
+  measured on this 2-core machine while 4 agents shared it (load 5–10); scaled by the load, the
+  demo, its explicit and 48³ variants, the 96³ rigid run and the seed scene came out 0.64–1.16
+  of the estimate per phase (bench/RESULTS.md, "Run-time estimate"), and the load average is a
+  lagging, 1-minute picture of a load that changes within a run; a factor 2 still catches a
+  wrong term (a phase that pays for a solid it does not step, a substep count off by the wrong
+  power of E or Δ_s, a cost per cell for the wrong diffusion kind).
 usage: estimate_check.py --root SRC --bin BIN --work DIR"""
 import os
 import re
