@@ -41,8 +41,10 @@ HEADER = """\
 # Solid: dynamic (velocity Verlet sub-cycling) with mass-proportional damping α = 13 000 1/s,
 # the demo's overdamped α = 1300 1/s scaled with the wave speed √(E/ρ_s) (10× at 100× E), so
 # each window's response is quasi-static and the serial-explicit coupling stays stable. At
-# E = 1e9 the stable step is ~6e-6 s: ~300 substeps per window over ~70–110k particles, which is
-# where the run time goes (bench/RESULTS.md, "Work-precision"; ./fsi run prints an estimate).
+# E = 1e9 the stable step is 1.96e-6 s: 1020 substeps per window over ~50–100k particles (78k at
+# φ = 0.65). Measured on the first windows of each phase (φ = 0.65, 2026-12-21, 2 cores shared by
+# 4 agents): 1.1 s per rigid, 47 s per elastic, 54 s per fracture window, ~143 h in all, 97% of it
+# the solid (bench/RESULTS.md, "Porous channel: work-precision"); ./fsi run prints its estimate.
 # Not quasi-static: on main (2026-12-21) the quasi-static CG solve hit a non-finite residual on
 # mechanisms of the generated medium (loose grains held by a few bonds).
 # Outputs every 500 windows (a 128 × 64 × 64 field file is ~20 MB), checkpoints every 1000.
