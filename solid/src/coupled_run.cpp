@@ -147,6 +147,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
   const fsi::InterfaceData& outgoing(const fsi::AdvanceCommand&) override { return out_part_; }
   void window_metrics(fsi::MetricMap& metrics) override {
     medium_window_metrics(metrics);
+    metrics["max_displacement"] = max_displacement();  // m, per window (deflection histories)
     log_->row(m_.time, metrics);
   }
 
@@ -247,13 +248,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
     const std::array<double, 4> local{force_[0], force_[1], force_[2], double(loaded_)};
     std::array<double, 4> sum{};
     MPI_Allreduce(local.data(), sum.data(), 4, MPI_DOUBLE, MPI_SUM, m_.comm);
-    double dmax = 0.0;
-    for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
-      const double dx = m_.x[i] - m_.X0[i], dy = m_.y[i] - m_.Y0[i], dz = m_.z[i] - m_.Z0[i];
-      dmax = std::max(dmax, std::sqrt(dx * dx + dy * dy + dz * dz));
-    }
-    double gmax = 0.0;
-    MPI_Allreduce(&dmax, &gmax, 1, MPI_DOUBLE, MPI_MAX, m_.comm);
+    const double gmax = max_displacement();
     unsigned long long nm = mk.size(), gm = 0;
     MPI_Allreduce(&nm, &gm, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, m_.comm);
     metrics["force_x"] = sum[0];
@@ -290,6 +285,18 @@ class CoupledSolid final : public fsi::CoupledSolver {
     MPI_Barrier(m_.comm);
     particle_output().write();
     write_interface();
+  }
+
+  // Largest particle displacement |x − X0| over all ranks (m); collective.
+  double max_displacement() const {
+    double dmax = 0.0;
+    for (std::size_t i = 0; i < std::size_t(m_.n_own); ++i) {
+      const double dx = m_.x[i] - m_.X0[i], dy = m_.y[i] - m_.Y0[i], dz = m_.z[i] - m_.Z0[i];
+      dmax = std::max(dmax, std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    double gmax = 0.0;
+    MPI_Allreduce(&dmax, &gmax, 1, MPI_DOUBLE, MPI_MAX, m_.comm);
+    return gmax;
   }
 
   // Porosity of the medium box, mean damage, broken bonds, force on the medium (Σ t A of the

@@ -54,6 +54,8 @@ SCENES = {
     # two-way FSI: both in full (about 5 s each); their momentum and slip checks
     V + "coupled_sphere_array.toml": ([], [], True),
     V + "coupled_oscillating_sphere.toml": (["run.end_time=0.5"], [], True),
+    # the elastic cantilever shortened to 20 windows (tests/verification/fsi/cantilever.py: in full)
+    V + "coupled_cantilever.toml": (["run.end_time=0.1"], [], True),
 }
 shipped = sorted(os.path.relpath(p, a.root) for p in glob.glob(os.path.join(a.root, "configs", "**", "*.toml"),
                                                                 recursive=True))
