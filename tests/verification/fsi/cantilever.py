@@ -19,7 +19,10 @@ beam clamped into the floor of a low-Re channel flow bends under the flow and se
    blow-up, or a deflection off Euler–Bernoulli by > 10%): the limit is reported as the bracket
    (lowest stable, highest failing); serial-implicit + IQN-ILS at the highest failing ratio must
    converge every window and meet the same 10% check.
-Default run (no --sweep): 1, 2, and the implicit run at ρ_s/ρ_f = --implicit-ratio."""
+4. --sweep: the same at ρ_s/ρ_f = 2.5 with the normal-probe tractions: serial-explicit reported
+   (it blows up: measured), serial-implicit + IQN-ILS checked as in 2.
+Default run (no --sweep): 1, 2, and the implicit run at ρ_s/ρ_f = --implicit-ratio (0.5, below
+the explicit limit found by the sweep: stable at 1, blown up at 0.75), shortened to t = 0.4 s."""
 import argparse
 import csv
 import glob
@@ -171,8 +174,8 @@ def eb_reference(directory):
     return (dp + dc) / EI_eff, dc / (dp + dc), float(fx.sum()), bins
 
 
-def run_coupled(name, ratio, scheme="serial-explicit", timeout=600):
-    sets = [f"solid.density={ratio * rho_f!r}", f"coupling.scheme={scheme}"]
+def run_coupled(name, ratio, scheme="serial-explicit", timeout=600, extra=()):
+    sets = [f"solid.density={ratio * rho_f!r}", f"coupling.scheme={scheme}", *extra]
     rc, text, m, out, secs = r.run(scene, name, sets=sets, timeout=timeout)
     res = dict(rc=rc, secs=secs, text=text, metrics=(m or {}).get("values", {}))
     hist = os.path.join(out, "history.csv")
@@ -247,7 +250,10 @@ if a.sweep:
     imp_ratio = failing if failing is not None else a.implicit_ratio
 else:
     imp_ratio = a.implicit_ratio
-imp = run_coupled("implicit", imp_ratio, scheme="serial-implicit", timeout=900)
+# The default run's implicit case ends at t = 0.4 s: at ρ_s/ρ_f = 0.5 the beam creeps 5× faster
+# (rate ∝ 1/ρ_s) than at 2.5, and the check of the last 10% still applies.
+imp = run_coupled("implicit", imp_ratio, scheme="serial-implicit", timeout=900,
+                  extra=() if a.sweep else ("run.end_time=0.4",))
 check_converged_run("implicit", imp)
 if imp["rows"]:
     its = [int(q["iterations"]) for q in imp["rows"]]
@@ -255,4 +261,13 @@ if imp["rows"]:
     rep.value("implicit_iterations_max", max(its))
     rep.check("implicit_all_windows_converged", all(q["converged"] in ("1", "true", "True") for q in imp["rows"]),
               True, 0, "equal")
+# ---- 4. (--sweep) normal-probe tractions (fluid.interface.traction = "probe") at ρ_s/ρ_f = 2.5 ----
+if a.sweep:
+    probe = ("fluid.interface.traction=probe",)
+    pe = run_coupled("probe_explicit", ratio0, extra=probe)
+    rep.value("probe_explicit_stable", 1.0 if pe["ok"] else 0.0)
+    pi = run_coupled("probe_implicit", ratio0, scheme="serial-implicit", timeout=900, extra=probe)
+    check_converged_run("probe_implicit", pi)
+    if pi["rc"] == 0 and base["rc"] == 0:
+        rep.value("probe_over_ibm_marker_force_x", pi["fx"] / base["fx"])
 rep.finish()
