@@ -16,13 +16,13 @@ beam clamped into the floor of a low-Re channel flow bends under the flow and se
    < 1% over the last 10% of the run; bounded: its history never exceeds 1.2× its final value.
    The coupler's sub-cycling ratio (history.csv substeps_second) equals ceil(window/dt_solid).
 3. --sweep (ctest label slow): serial-explicit at lower density ratios until it fails (a
-   blow-up, or a deflection off Euler–Bernoulli by > 10%): the limit is reported as the bracket
+   blow-up, a deflection off Euler–Bernoulli by > 10%, or not steady/bounded as in 2): the limit is reported as the bracket
    (lowest stable, highest failing); serial-implicit + IQN-ILS at the highest failing ratio must
    converge every window and meet the same 10% check.
 4. --sweep: the same at ρ_s/ρ_f = 2.5 with the normal-probe tractions: serial-explicit reported
    (it blows up: measured), serial-implicit + IQN-ILS checked as in 2.
 Default run (no --sweep): 1, 2, and the implicit run at ρ_s/ρ_f = --implicit-ratio (0.5, below
-the explicit limit found by the sweep: stable at 1, blown up at 0.75), shortened to t = 0.4 s."""
+the explicit limit found by the sweep: stable at 1, oscillating at 0.875, blown up at 0.75), shortened to t = 0.4 s."""
 import argparse
 import csv
 import glob
@@ -237,9 +237,13 @@ for a_, P in base["bins"]:
 # ---- 3. the density-ratio limit of serial-explicit, and serial-implicit + IQN-ILS below it -----
 if a.sweep:
     stable, failing = ratio0, None
-    for ratio in (1.5, 1.0, 0.75, 0.5, 0.25, 0.125):
+    for ratio in (1.5, 1.0, 0.875, 0.75, 0.5, 0.25):
         res = run_coupled(f"explicit_{ratio:g}", ratio)
-        if res["ok"] and res["dmax"].max() <= 1.2 * res["dmax"][-1]:
+        dm = res["dmax"]
+        if res["ok"]:
+            rep.value(f"explicit_{ratio:g}_max_over_final", float(dm.max() / dm[-1]))
+            rep.value(f"explicit_{ratio:g}_last_10pct_change", float(abs(dm[-1] - dm[int(0.9 * len(dm)) - 1]) / dm[-1]))
+        if res["ok"] and dm.max() <= 1.2 * dm[-1] and abs(dm[-1] - dm[int(0.9 * len(dm)) - 1]) <= 0.01 * dm[-1]:
             stable = ratio
         else:
             failing = ratio
