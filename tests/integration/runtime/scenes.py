@@ -77,6 +77,8 @@ SCENES = {
     V + "coupled_oscillating_sphere.toml": (["run.end_time=0.5"], [], True),
     # the channel momentum balance in full (about 4 s); its slip check
     V + "coupled_channel_momentum.toml": ([], [], True),
+    # the elastic cantilever shortened to 20 windows (tests/verification/fsi/cantilever.py: in full)
+    V + "coupled_cantilever.toml": (["run.end_time=0.1"], [], True),
 }
 # every scene the README and docs/ name exists (a renamed scene leaves no dead command behind)
 named, missing = 0, 0
