@@ -28,7 +28,7 @@ FLUID_CHANNEL = ["channel_flow_rate", "channel_p_upstream", "channel_p_downstrea
 SOLID = _axes("force", "impulse", "momentum", "medium_force") + [
     "markers_loaded", "markers", "max_displacement", "broken_bonds", "substeps_total", "t_final",
     "critical_stretch"]
-SOLID_MEDIUM = ["porosity", "particles_in_box", "mean_damage"]
+SOLID_MEDIUM = ["porosity", "particles_in_box", "mean_damage", "particles_removed", "removed_volume"]
 SOLID_CALIBRATION = ["calibration_exceedance", "calibrated_s0", "calibrated_fracture_energy"]
 RIGID = _axes("force", "torque", "impulse") + ["markers", "t_final"]
 OSCILLATOR = ["error_max", "x_final", "v_final", "x_exact_final", "error_final", "substeps_total", "t_final"]
