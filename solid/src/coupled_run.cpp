@@ -137,12 +137,16 @@ class CoupledSolid final : public fsi::CoupledSolver {
       substeps_total_ += solver_.advance(a.t1);
     } else {
       m_.dt = w.limit;  // the integrator takes w.substeps equal steps to t1 with this limit
-      const std::int64_t broken_before = anchored_ ? m_.global_broken_bonds() : 0;
+      const std::uint64_t epoch_before = m_.bond_epoch;  // this rank's: bumped when it breaks bonds
       const long steps = solver_.advance(a.t1);
       m_.dt = dt_own_;
       // Fragments that bonds breaking cut free from the clamp are removed (eroded: counted,
       // no markers, not stepped) at the end of the window they detach in.
-      if (anchored_ && m_.global_broken_bonds() != broken_before) cut_free_fragments(m_, label_, false);
+      if (anchored_) {
+        int broke = m_.bond_epoch != epoch_before ? 1 : 0, any = 0;
+        MPI_Allreduce(&broke, &any, 1, MPI_INT, MPI_MAX, m_.comm);
+        if (any) cut_free_fragments(m_, label_, false);
+      }
       if (a.t1 > a.t0 && steps != w.substeps)
         throw std::logic_error("fsi-solid took " + std::to_string(steps) + " substeps, the window rule " +
                                std::to_string(w.substeps));
