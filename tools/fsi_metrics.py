@@ -22,7 +22,8 @@ def _axes(*stems):
 
 FLUID = _axes("force", "traction_force") + ["markers", "steps_total", "t_final", "max_divergence",
                                             "kinetic_energy", "flow_rate", "step_seconds"]
-FLUID_IBM = _axes("ibm_force", "ibm_torque", "probe_force") + ["slip_max", "slip_rms"]
+FLUID_IBM = _axes("ibm_force", "ibm_torque") + ["slip_max", "slip_rms"]
+FLUID_PROBE = _axes("probe_force")
 FLUID_CHANNEL = ["channel_flow_rate", "channel_p_upstream", "channel_p_downstream", "channel_pressure_drop",
                  "permeability"]
 SOLID = _axes("force", "impulse", "momentum", "medium_force") + [
@@ -56,7 +57,9 @@ def _fluid(scene, name):
     ibm = bool(fluid.get("interface", {}).get("immersed_boundary", True))
     ch = fluid.get("channel", {})
     channel = float(ch.get("x_downstream", 0.0)) > float(ch.get("x_upstream", 0.0))
+    probe = ibm and fluid.get("interface", {}).get("traction", "probe") == "probe"
     return _gather(FLUID, ((FLUID_IBM, ibm, "fluid.interface.immersed_boundary = true"),
+                           (FLUID_PROBE, probe, 'fluid.interface.immersed_boundary = true and traction = "probe"'),
                            (FLUID_CHANNEL, channel, "[fluid.channel] with x_downstream > x_upstream"),
                            (["permeability_d2"], channel and float(ch.get("grain_diameter", 0.0)) > 0,
                             "[fluid.channel] with x_downstream > x_upstream and grain_diameter > 0")))

@@ -97,7 +97,9 @@ void CoupledInterface::end_window(const AdvanceCommand& a, InterfaceData& out) {
   } else {
     for (std::size_t h = 0; h < n; ++h) traction_[h] = sampler_.traction(driver_.state(), markers_.position[h], markers_.normal[h]);
   }
-  if (ibm_) diag_ = ibm_->diagnostics(driver_.state(), traction_);
+  // The probe force is the probes' only (with traction = "ibm" the sent traction is the IBM force
+  // itself, and a probe_force equal to it would pass for an independent estimate).
+  if (ibm_) diag_ = ibm_->diagnostics(driver_.state(), probe_ ? std::span<const Vec3>(traction_) : std::span<const Vec3>{});
   // This rank sends the markers whose position lies in its block (each marker exactly once).
   if (out.fields() != a.send_fields) out.set_fields(a.send_fields);
   const int ti = out.field_index("traction"), ii = out.field_index("ibm_traction");
@@ -145,7 +147,7 @@ void CoupledInterface::window_metrics(MetricMap& m) const {
     const std::string axis(1, char('x' + c));
     m["ibm_force_" + axis] = f[c];
     m["ibm_torque_" + axis] = t[c];
-    m["probe_force_" + axis] = p[c];
+    if (probe_) m["probe_force_" + axis] = p[c];
   }
   m["slip_max"] = diag_.slip_max;
   m["slip_rms"] = diag_.slip_rms;

@@ -101,7 +101,8 @@ const fsi::config::Schema& fluid_schema() {
             "Traction per marker: the normal probe (fluid.ibm.probe_length); ibm: the marker's "
             "immersed-boundary force over its area, window-averaged (momentum-consistent: the body "
             "feels what the forcing took from the flow; for media whose pores are a few cells wide, "
-            "where a probe reaches into the next grain); or sampled at the marker by trilinear "
+            "where a probe reaches into the next grain; no probe runs, so no fluid.probe_force_* "
+            "columns); or sampled at the marker by trilinear "
             "interpolation (one-way checks).", {}, {}, {"probe", "ibm", "sample"}},
            {"frozen_markers", Type::Bool, "false", "",
             "Keep the first window's markers, at rest (a rigid phase; also a schedule-phase setting)."},
