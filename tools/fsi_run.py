@@ -7,6 +7,7 @@ step's resolved scene. Only when every step passes is the output directory creat
 scene leaves no partial output. The programs then run on the fully resolved scene.
 """
 import argparse
+import glob
 import json
 import os
 import secrets
@@ -199,7 +200,9 @@ def main():
         for p in parts:
             cmd += [":", "-np", str(p["ranks"]), p["exe"], *common, "--name", p["name"]]
         ranks = [("fsi-coupler", 1)] + [(n, p["ranks"]) for n, p in zip(names, parts)]
-        sys.exit(Supervisor(log, env, ranks, **start).run([cmd], ["the MPMD launch"]))
+        rc = Supervisor(log, env, ranks, **start).run([cmd], ["the MPMD launch"])
+        remove_unfinished_checkpoints(out, log)
+        sys.exit(rc)
     # Separate launches joined through ompi-server (DESIGN.md §7).
     uri = os.path.join(out, "ompi-server.uri")
     server = subprocess.Popen(["ompi-server", "--no-daemonize", "-r", uri], start_new_session=True, env=env)
@@ -219,6 +222,7 @@ def main():
             cmds.append(mpirun_base(extra) + ["-np", str(p["ranks"]), p["exe"], *common, "--name", p["name"],
                                               "--launch", "separate"])
         rc = Supervisor(log, env, **start).run(cmds, ["fsi-coupler"] + names)
+        remove_unfinished_checkpoints(out, log)
     finally:
         server.terminate()
         try:
@@ -227,6 +231,19 @@ def main():
             os.killpg(server.pid, signal.SIGKILL)
             server.wait()
     sys.exit(rc)
+
+
+def remove_unfinished_checkpoints(out, log):
+    """Checkpoint directories still named *.partial when the job has ended were never finished:
+    mpirun ends a job at its first failing process, which can kill the coupler before it removes
+    the one being written. Only complete checkpoints stay (the run.log says what went)."""
+    for d in sorted(glob.glob(os.path.join(out, "checkpoints", "*.partial"))):
+        shutil.rmtree(d, ignore_errors=True)
+        try:
+            with open(log, "a") as f:
+                f.write(f"fsi run: removed the unfinished checkpoint {d}\n")
+        except OSError:
+            pass  # a full disk keeps the note out of run.log; the directory is gone all the same
 
 
 def verification_program(args, bindir):

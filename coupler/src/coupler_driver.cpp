@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -340,7 +341,17 @@ class CouplerRun {
     auto pending = store_.begin(last_window);  // removed again unless committed
     for (PeerParticipant* p : peers())
       p->link().start_checkpoint(std::uint64_t(last_window), fs::absolute(pending.dir()).string());
-    for (PeerParticipant* p : peers()) p->link().finish();
+    // Every participant's answer before a failure unwinds: the partial directory is removed
+    // only once nobody writes into it any more (a partner still writing left files behind).
+    std::exception_ptr failure;
+    for (PeerParticipant* p : peers()) {
+      try {
+        p->link().finish();
+      } catch (...) {
+        if (!failure) failure = std::current_exception();
+      }
+    }
+    if (failure) std::rethrow_exception(failure);
     pending.commit(save_state(st_, *scheme_));
   }
 
