@@ -37,7 +37,6 @@ QuasiStatic::QuasiStatic(SolidModel& model)
   const CutFree loose = cut_free_fragments(m_, label_, false);
   stats_.eroded_particles += loose.particles;
   stats_.eroded_volume += loose.volume;
-  stats_.eroded_at_start = loose.particles;
   compute_forces();
 }
 

@@ -53,7 +53,6 @@ class QuasiStatic final : public Integrator, private ForceEvaluator {
     std::int64_t broken_last = 0;            // directed bonds broken in the last window
     std::int64_t eroded_particles = 0;       // all ranks, since construction
     double eroded_volume = 0.0;              // m^3
-    std::int64_t eroded_at_start = 0;        // of those, not connected to an anchor at the start
     std::int64_t fragment_particles = 0;     // stepped dynamically now (Motion::Fragment), all ranks
     long fragment_steps_last = 0, fragment_steps_total = 0;  // Verlet substeps of the fragments
   };
