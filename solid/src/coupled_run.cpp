@@ -43,8 +43,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // The schedule-phase settings fsi-solid accepts (docs/protocol.md, Advance.settings): breaking =
-// true|false, frozen = true|false, calibrate_exceedance = a probability in (0, 1). Throws
-// UserError otherwise; used at run time and by --check.
+// true|false, frozen = true|false, calibrate_exceedance = a probability in (0, 1), dynamics =
+// dynamic|quasi-static. Throws UserError otherwise; used at run time and by --check.
 void check_phase_setting(const std::string& key, const std::string& value) {
   if (key == "calibrate_exceedance") {
     char* end = nullptr;
@@ -54,11 +54,27 @@ void check_phase_setting(const std::string& key, const std::string& value) {
                            value + "\"");
     return;
   }
+  if (key == "dynamics") {
+    if (value != "dynamic" && value != "quasi-static")
+      throw fsi::UserError("phase setting solid.dynamics must be dynamic or quasi-static, got \"" + value + "\"");
+    return;
+  }
   if (key != "breaking" && key != "frozen")
-    throw fsi::UserError("fsi-solid knows the phase settings \"breaking\", \"frozen\" (true|false) and "
-                         "\"calibrate_exceedance\" (a probability), not \"" + key + "\"");
+    throw fsi::UserError("fsi-solid knows the phase settings \"breaking\", \"frozen\" (true|false), "
+                         "\"calibrate_exceedance\" (a probability) and \"dynamics\" (dynamic|quasi-static), not \"" +
+                         key + "\"");
   if (value != "true" && value != "false")
     throw fsi::UserError("phase setting solid." + key + " must be true or false, got \"" + value + "\"");
+}
+
+// Whether a schedule phase of this participant sets solid.dynamics (the solver then builds both
+// integrators at the start).
+bool schedule_switches_dynamics(const fsi::config::Scene& scene, const std::string& name) {
+  bool any = false;
+  fsi::config::check_phase_settings(scene, name, [&](const std::string& key, const std::string&) {
+    any = any || key == "dynamics";
+  });
+  return any;
 }
 
 class CoupledSolid final : public fsi::CoupledSolver {
@@ -110,10 +126,13 @@ class CoupledSolid final : public fsi::CoupledSolver {
   // Schedule-phase settings (docs/protocol.md, Advance.settings): breaking = true|false;
   // frozen = true|false (a rigid phase: the solid is not stepped and costs nothing; its markers
   // stay where they are); calibrate_exceedance = p (calibration.hpp: s0 from the current
-  // stretches, once per run).
+  // stretches, once per run); dynamics = dynamic|quasi-static (the integrator from this window
+  // on: e.g. quasi-static elastic windows, where one solve replaces ~10^3 substeps, and dynamic
+  // fracture).
   void apply_setting(const std::string& key, const std::string& value) override {
     check_phase_setting(key, value);
     if (key == "calibrate_exceedance") return calibrate(key, value);
+    if (key == "dynamics") return solver_.set_quasi_static(value == "quasi-static");
     if (key == "breaking") solver_.set_breaking(value == "true");
     else frozen_ = value == "true";
   }
@@ -307,11 +326,16 @@ class CoupledSolid final : public fsi::CoupledSolver {
 
   // Quasi-static solid (quasi_static.hpp): per window the bond passes, break rounds and final
   // relative residual of its solve (0 passes: skipped) and the mechanism particles treated in it;
-  // at the end the totals.
+  // at the end the totals. A solver with both integrators writes zeros in its dynamic windows.
   void quasi_static_metrics(fsi::MetricMap& metrics, bool at_end) const {
-    const auto* qs = dynamic_cast<const QuasiStatic*>(&solver_.integrator());
+    const QuasiStatic* qs = solver_.quasi_static();
     if (!qs) return;
     const QuasiStatic::Stats& st = qs->stats();
+    if (!at_end && !solver_.is_quasi_static()) {
+      for (const char* key : {"mechanism_particles_window", "qs_passes", "qs_break_rounds", "qs_residual"})
+        metrics[key] = 0.0;
+      return;
+    }
     if (!at_end) {  // (functions of the state: a restarted run writes the same rows)
       metrics["mechanism_particles_window"] = double(st.mechanism_particles_last);
       metrics["qs_passes"] = double(st.passes_last);
@@ -499,11 +523,15 @@ int serve(const fsi::ProgramArgs& args) {
   const std::string name = args.name.empty() ? "solid" : args.name;
   return fsi::run_participant(args, scene, {name, "solid", {"implicit", "checkpoint", "by-id"}},
                               [&](fsi::Participant& link) {
-                                auto solver = std::make_unique<SolidSolver>(params, link.comm());
+                                const bool both = schedule_switches_dynamics(scene, name);
+                                auto solver = std::make_unique<SolidSolver>(params, link.comm(), both);
                                 if (link.rank() == 0) {
                                   std::cout << "fsi-solid: coupled, " << solver->model().lattice.size()
                                             << " particles, ";
-                                  if (params.quasi_static)
+                                  if (both)
+                                    std::cout << "dynamic (dt = " << solver->dt()
+                                              << " s) or quasi-static as the schedule's phases set";
+                                  else if (params.quasi_static)
                                     std::cout << "quasi-static";
                                   else
                                     std::cout << "dt = " << solver->dt() << " s";
@@ -511,7 +539,7 @@ int serve(const fsi::ProgramArgs& args) {
                                 }
                                 const SolidModel& model = solver->model();
                                 std::int64_t mechanisms = 0;
-                                if (const auto* qs = dynamic_cast<const QuasiStatic*>(&solver->integrator())) {
+                                if (const QuasiStatic* qs = solver->quasi_static()) {
                                   const QuasiStatic::Stats& st = qs->stats();
                                   mechanisms = st.mechanism_particles_start;
                                   if (link.rank() == 0 && mechanisms > 0)

@@ -12,12 +12,35 @@ std::unique_ptr<Integrator> make_integrator(SolidModel& model) {
   return std::make_unique<VelocityVerlet>(model);
 }
 
-SolidSolver::SolidSolver(SolidParams params, MPI_Comm comm)
+SolidSolver::SolidSolver(SolidParams params, MPI_Comm comm, bool both_integrators)
     : model_(std::move(params), comm),
-      integrator_(make_integrator(model_)),
       fx_(std::size_t(model_.n_own), 0.0),
       fy_(std::size_t(model_.n_own), 0.0),
-      fz_(std::size_t(model_.n_own), 0.0) {}
+      fz_(std::size_t(model_.n_own), 0.0) {
+  // The quasi-static one first: it removes mechanisms and loose clusters, and the Verlet forces
+  // are then those of what is left.
+  if (both_integrators || model_.params.quasi_static) quasi_static_ = std::make_unique<QuasiStatic>(model_);
+  if (both_integrators || !model_.params.quasi_static) verlet_ = std::make_unique<VelocityVerlet>(model_);
+  integrator_ = model_.params.quasi_static ? static_cast<Integrator*>(quasi_static_.get()) : verlet_.get();
+}
+
+SolidSolver::~SolidSolver() = default;
+
+void SolidSolver::set_quasi_static(bool on) {
+  if (on == model_.params.quasi_static) return;
+  if (!(on ? static_cast<bool>(quasi_static_) : static_cast<bool>(verlet_)))
+    throw UserError(std::string("solid: cannot switch to the ") + (on ? "quasi-static" : "dynamic") +
+                    " integrator: this solver was built without it (a schedule phase setting "
+                    "solid.dynamics builds both)");
+  model_.params.quasi_static = on;
+  if (on) {
+    model_.solved = false;  // the solved load is an older phase's
+    integrator_ = quasi_static_.get();
+  } else {
+    integrator_ = verlet_.get();
+  }
+  integrator_->compute_forces();  // of the current state (Verlet's first half kick needs them)
+}
 
 long SolidSolver::advance(double t1, double max_dt) {
   const double own = model_.dt, limit = model_.dt_limit;

@@ -26,3 +26,8 @@ add_test(NAME integration_porous_channel_reduced_quasi_static
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous_channel.py --root ${CMAKE_SOURCE_DIR}
           --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/porous_channel_qs --quasi-static)
 set_tests_properties(integration_porous_channel_reduced_quasi_static PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)
+# Quasi-static elastic phase, dynamic fracture phase (solid.dynamics as a phase setting).
+add_test(NAME integration_porous_channel_reduced_qs_elastic
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous_channel.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/porous_channel_qs_elastic --qs-elastic)
+set_tests_properties(integration_porous_channel_reduced_qs_elastic PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)

@@ -38,12 +38,14 @@ from fsi_testlib import Report, Runner, args  # noqa: E402
 import numpy as np  # noqa: E402
 import porous_common as pc  # noqa: E402
 
-quasi_static = "--quasi-static" in sys.argv
-if quasi_static:
-    sys.argv.remove("--quasi-static")
+mode = next((m for m in ("--quasi-static", "--qs-elastic") if m in sys.argv), "")
+if mode:
+    sys.argv.remove(mode)
+quasi_static, qs_elastic = mode == "--quasi-static", mode == "--qs-elastic"
 a = args()
 r = Runner(a.root, a.bin, a.work)
-rep = Report("porous_channel_reduced" + ("_quasi_static" if quasi_static else ""), os.path.join(a.work, "metrics.json"))
+suffix = "_" + mode[2:].replace("-", "_") if mode else ""  # _quasi_static, _qs_elastic
+rep = Report("porous_channel_reduced" + suffix, os.path.join(a.work, "metrics.json"))
 scene = r.scene("configs/porous_channel.toml")
 ds = 6.25e-3  # m, Δ_s = Δ
 sets = ["fluid.grid=[32,16,16]", f"solid.spacing={ds}", "fluid.dt=0.01", "coupling.window=0.01",
@@ -59,6 +61,13 @@ if quasi_static:
     # particles it leaves (measured; 0.01 removes them and the cascade runs to its end).
     sets += ['solid.dynamics="quasi-static"', "solid.youngs_modulus=1e9", "solid.quasi_static.tolerance=1e-6",
              "solid.quasi_static.mechanism_ratio=0.01"]
+if qs_elastic:
+    # The seed's E = 1e9 and damping (configs/seed/), quasi-static elastic windows, dynamic fracture.
+    sets += ["solid.youngs_modulus=1e9", "solid.damping=13000", "solid.quasi_static.tolerance=1e-6",
+             "solid.quasi_static.mechanism_ratio=0.01",
+             'schedule[1].settings=["fluid.frozen_markers=false", "solid.frozen=false", "solid.breaking=false", '
+             '"solid.dynamics=quasi-static"]',
+             'schedule[2].settings=["solid.breaking=true", "solid.calibrate_exceedance=0.05", "solid.dynamics=dynamic"]']
 rc, text, _, out, secs = r.run(scene, "run", sets)
 if rc != 0:
     print(text[-3000:])
@@ -74,6 +83,16 @@ m = re.search(r"fsi-solid: (\d+) particles not connected to a clamp removed", te
 loose = int(m.group(1)) if m else 0
 m = re.search(r"fsi-solid: quasi-static: (\d+) mechanism particles removed at the start", text)
 mech = int(m.group(1)) if m else 0
+if qs_elastic:
+    elastic = (h["t0"] >= 0.05 - 1e-12) & (h["t1"] <= 0.1 + 1e-12)
+    fracture = h["t0"] >= 0.1 - 1e-12
+    sel = (so["t"] > 0.05 + 1e-12) & (so["t"] <= 0.1 + 1e-12)  # the solid's rows of the elastic windows
+    rep.value("mechanism_particles_start", mech)
+    rep.check("qs_elastic_windows_solved", int(all(so["qs_passes"][sel] > 0)), 1, 0, "equal")
+    rep.check("qs_elastic_one_substep", float(h["substeps_second"][elastic].max()), 1, 0, "equal")
+    rep.check("dynamic_fracture_no_qs_passes", float(so["qs_passes"][so["t"] > 0.1 + 1e-12].max()), 0, 0, "equal")
+    rep.check("dynamic_fracture_subcycled", float(h["substeps_second"][fracture].min()), 100, 0, "at_least")
+    loose += mech
 if quasi_static:
     rep.value("mechanism_particles_start", mech)
     solved = so["qs_passes"] > 0  # (0 passes: a skipped solve)

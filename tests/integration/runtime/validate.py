@@ -132,6 +132,11 @@ for who, needle in (("solid", "fsi-solid knows the phase setting"), ("fluid", "f
     line = len(block_text.splitlines()) + 4  # the settings line
     out, _ = refused(f"phase_setting_{who}", scene, [needle, f"{scene}:{line}"])
     no_dir(f"phase_setting_{who}", out)
+# a known setting with a value it does not take
+scene = write("phase_solid_dynamics", block_text + '\n[[schedule]]\nstart = 0.0\nsettings = ["solid.dynamics=static"]\n')
+out, _ = refused("phase_setting_solid_dynamics_value", scene,
+                 ["solid.dynamics must be dynamic or quasi-static", f"{scene}:{len(block_text.splitlines()) + 4}"])
+no_dir("phase_setting_solid_dynamics_value", out)
 
 # restart sources
 empty = os.path.join(a.work, "empty_run")

@@ -8,7 +8,9 @@
 //                             velocity Verlet, or one quasi-static equilibrium (quasi_static.hpp),
 //   save_state()/restore_state()  in-memory state for implicit schemes that repeat a window
 //                             (restoring gives bit-identical re-runs),
-//   set_breaking(on)          schedule phases (elastic without / with bond breaking).
+//   set_breaking(on)          schedule phases (elastic without / with bond breaking),
+//   set_quasi_static(on)      schedule phases: switch between the two integrators (a solver
+//                             built with both, e.g. quasi-static elastic, dynamic fracture).
 #include <mpi.h>
 
 #include <cstdint>
@@ -22,12 +24,18 @@
 
 namespace fsi::solid {
 
+class QuasiStatic;
+
 // The integrator the scene asks for (solid.dynamics).
 std::unique_ptr<Integrator> make_integrator(SolidModel& model);
 
 class SolidSolver {
  public:
-  SolidSolver(SolidParams params, MPI_Comm comm);
+  // both_integrators: build the velocity Verlet and the quasi-static integrator at the start
+  // (set_quasi_static then switches between them; the quasi-static one removes the medium's
+  // mechanisms and loose clusters at construction, so they are gone in every phase).
+  SolidSolver(SolidParams params, MPI_Comm comm, bool both_integrators = false);
+  ~SolidSolver();
 
   const SurfaceMarkers& markers();
   // Tractions in the order of the last markers() call; one entry per marker on this rank.
@@ -40,6 +48,13 @@ class SolidSolver {
   double time() const { return model_.time; }
   double dt() const { return model_.dt; }
   void set_breaking(bool on) { model_.params.breaking = on; }
+  // Switches the active integrator (a solver built with both_integrators; else a UserError when
+  // it differs from the scene's). Verlet starts from the current state's forces and velocities;
+  // the quasi-static one solves in its next window whatever the load (no skip on a stale load).
+  void set_quasi_static(bool on);
+  // The quasi-static integrator when this solver has one (active or not), else null.
+  const QuasiStatic* quasi_static() const { return quasi_static_.get(); }
+  bool is_quasi_static() const { return model_.params.quasi_static; }
 
   struct State {
     std::vector<double> x, y, z, vx, vy, vz;
@@ -60,7 +75,9 @@ class SolidSolver {
 
  private:
   SolidModel model_;
-  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<VelocityVerlet> verlet_;     // either may be null (not needed by the scene)
+  std::unique_ptr<QuasiStatic> quasi_static_;
+  Integrator* integrator_ = nullptr;  // the active one (model_.params.quasi_static)
   SurfaceMarkers markers_;
   std::vector<double> fx_, fy_, fz_;  // marker force densities scattered to owned particles
 };
