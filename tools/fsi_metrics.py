@@ -27,10 +27,11 @@ FLUID_PROBE = _axes("probe_force") + ["probe_seconds"]
 FLUID_CHANNEL = ["channel_flow_rate", "channel_p_upstream", "channel_p_downstream", "channel_pressure_drop",
                  "permeability"]
 SOLID = _axes("force", "impulse", "momentum", "medium_force") + [
-    "markers_loaded", "markers", "max_displacement", "broken_bonds", "substeps_total", "t_final",
-    "critical_stretch"]
+    "markers_loaded", "markers", "max_displacement", "broken_bonds", "substeps_total", "marker_updates",
+    "t_final", "critical_stretch"]
 SOLID_MEDIUM = ["porosity", "particles_in_box", "mean_damage", "particles_removed", "removed_volume"]
-# solid.dynamics = "quasi-static" (solid/src/coupled_run.cpp quasi_static_metrics): the mechanisms
+# solid.dynamics = "quasi-static", in the scene or as a phase setting (solid/src/coupled_run.cpp
+# quasi_static_metrics): the mechanisms
 # treated (solid/include/fsi/solid/mechanisms.hpp) and the solve totals.
 SOLID_QS = ["mechanism_particles", "mechanism_volume", "mechanism_particles_start", "mechanism_under_constrained",
             "mechanism_ball_joints", "qs_solves", "qs_skipped", "qs_passes_total", "qs_residual_max",
@@ -76,9 +77,9 @@ def _solid(scene, name):
     box = bool(solid.get("medium_min") or solid.get("medium_max")) or any(
         s.get("kind") == "porous" and s.get("op", "add") != "subtract" for s in solid.get("shape", []))
     calibrated = _setting_scheduled(scene, f"{name}.calibrate_exceedance")
-    qs = solid.get("dynamics", "dynamic") == "quasi-static"
+    qs = solid.get("dynamics", "dynamic") == "quasi-static" or _setting_scheduled(scene, f"{name}.dynamics")
     return _gather(SOLID, ((SOLID_MEDIUM, box, "solid.medium_min/medium_max or a porous [[solid.shape]]"),
-                           (SOLID_QS, qs, 'solid.dynamics = "quasi-static"'),
+                           (SOLID_QS, qs, f'solid.dynamics = "quasi-static" or a [[schedule]] setting {name}.dynamics'),
                            (SOLID_CALIBRATION, calibrated,
                             f"a [[schedule]] setting {name}.calibrate_exceedance")))
 

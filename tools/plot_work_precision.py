@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Work-precision of the porous-channel scene: run time against the change in its outputs.
 
-    python3 tools/plot_work_precision.py --reference default LABEL=RUN_DIR ... [--png docs/img/work_precision.png]
+    python3 tools/plot_work_precision.py --reference default LABEL=RUN_DIR[@REF] ... [--png docs/img/work_precision.png]
 
 Each RUN_DIR is a finished ./fsi run of the scene followed by tools/porous_plots.py RUN_DIR
 (porous_summary.json). Per run: wall time (the coupler's window loop, the sum of history.csv's
@@ -10,7 +10,9 @@ permeability_rigid, σ_f at 0.997 before and after fracture (σ/(ρ_f U_b²)), b
 count: it scales with the number of bonds, so across grids read mean_damage, the mean fraction of
 a particle's bonds broken, at the end; both only for runs with a fracture phase).
 Errors are relative to the --reference run, the most accurate variant (the permeability's to
---reference-k when given: a finer grid affordable only through the rigid phase). Prints a Markdown table
+--reference-k when given: a finer grid affordable only through the rigid phase); a run given as
+LABEL=RUN_DIR@REF is compared with the run labelled REF instead, for every output (a variant of
+another scene, e.g. another material, against that scene's own reference). Prints a Markdown table
 and writes the plot (one panel per output: |relative error| against wall time)."""
 import argparse
 import json
@@ -62,7 +64,7 @@ def fmt(v, f="{:.4g}"):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("runs", nargs="+", metavar="LABEL=RUN_DIR")
+    ap.add_argument("runs", nargs="+", metavar="LABEL=RUN_DIR[@REF]")
     ap.add_argument("--reference", required=True, help="label of the most accurate run")
     ap.add_argument("--reference-k", default=None,
                     help="label of the most accurate run for permeability_rigid (default: --reference), e.g. a "
@@ -71,10 +73,13 @@ def main(argv=None):
     ap.add_argument("--json", default=None, help="write the rows as JSON")
     ap.add_argument("--title", default="", help="the plot's title (machine, load)")
     a = ap.parse_args(argv)
-    rows = []
+    rows, own_ref = [], {}
     for spec in a.runs:
         label, _, d = spec.partition("=")
+        d, _, group_ref = d.partition("@")
         rows.append(run_row(label, d))
+        if group_ref:
+            own_ref[label] = group_ref
     ref = next((r for r in rows if r["label"] == a.reference), None)
     if ref is None:
         print(f"plot_work_precision: no run labelled '{a.reference}'", file=sys.stderr)
@@ -83,8 +88,16 @@ def main(argv=None):
     if ref_k is None:
         print(f"plot_work_precision: no run labelled '{a.reference_k}'", file=sys.stderr)
         return 1
+    by_label = {r["label"]: r for r in rows}
+    for label, g in own_ref.items():
+        if g not in by_label:
+            print(f"plot_work_precision: {label}@{g}: no run labelled '{g}'", file=sys.stderr)
+            return 1
     for r in rows:
-        r["errors"] = {k: rel_err(r[k], (ref_k if k == "permeability_rigid" else ref)[k]) for k, _ in OUTPUTS}
+        g = by_label.get(own_ref.get(r["label"], ""))
+        r["errors"] = {k: rel_err(r[k], g[k] if g else (ref_k if k == "permeability_rigid" else ref)[k])
+                       for k, _ in OUTPUTS}
+        r["reference"] = g["label"] if g else None
     head = ("| variant | windows | wall, loop (s) | wall, total (s) | " + " | ".join(n for _, n in OUTPUTS)
             + " | " + " | ".join(f"err {n}" for _, n in OUTPUTS) + " |")
     print(head)
@@ -108,8 +121,9 @@ def main(argv=None):
                 if e is None:
                     continue
                 y = max(e, 1e-4)  # the reference itself (0) drawn at the floor
-                ax.loglog(r["loop_s"], y, "o", color=f"C{i}", label=r["label"])
-                ax.annotate(r["label"], (r["loop_s"], y), fontsize=7, xytext=(3, 3), textcoords="offset points")
+                ax.loglog(r["loop_s"], y, "s" if r["reference"] else "o", color=f"C{i % 10}", label=r["label"])
+                text = r["label"] + (f" (vs {r['reference']})" if r["reference"] else "")
+                ax.annotate(text, (r["loop_s"], y), fontsize=7, xytext=(3, 3), textcoords="offset points")
             ax.set_title(name, fontsize=9)
             ax.set_xlabel("wall time of the window loop (s)")
             ax.grid(alpha=0.3, which="both")

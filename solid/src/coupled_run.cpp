@@ -150,9 +150,16 @@ class CoupledSolid final : public fsi::CoupledSolver {
     }
     m_.time = a.t0;
     apply_loads(w.received);
+    marker_updates_at_start_ = solver_.marker_updates();
     if (frozen_) {  // not stepped: at rest where it is, the window's loads recorded only
       m_.time = a.t1;
-      for (auto* v : {&m_.vx, &m_.vy, &m_.vz}) std::fill(v->begin(), v->end(), 0.0);
+      bool moving = false;  // (only the first frozen window after a moving one has velocities)
+      for (auto* v : {&m_.vx, &m_.vy, &m_.vz})
+        moving = moving || std::any_of(v->begin(), v->end(), [](double x) { return x != 0.0; });
+      if (moving) {
+        for (auto* v : {&m_.vx, &m_.vy, &m_.vz}) std::fill(v->begin(), v->end(), 0.0);
+        solver_.invalidate_markers();
+      }
     } else if (m_.params.quasi_static) {  // one equilibrium solve per window (or none when skipped)
       substeps_total_ += solver_.advance(a.t1);
     } else {
@@ -183,6 +190,10 @@ class CoupledSolid final : public fsi::CoupledSolver {
   void window_metrics(fsi::MetricMap& metrics) override {
     medium_window_metrics(metrics);
     metrics["max_displacement"] = max_displacement();  // m, per window (deflection histories)
+    // 1 when the markers sent at the end of this window were recomputed from a moved state, 0 when
+    // reused: 0 while frozen (a rigid phase does no solid work). (A recomputation after a restart's
+    // checkpoint read, at the window's start, does not count: the restarted rows stay bitwise.)
+    metrics["markers_recomputed"] = solver_.marker_updates() > marker_updates_at_start_ ? 1.0 : 0.0;
     quasi_static_metrics(metrics, false);
     log_->row(m_.time, metrics);
   }
@@ -310,6 +321,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
     metrics["max_displacement"] = gmax;
     metrics["broken_bonds"] = double(m_.global_broken_bonds());
     metrics["substeps_total"] = double(substeps_total_);
+    metrics["marker_updates"] = double(solver_.marker_updates());  // recomputations (none while frozen)
     metrics["t_final"] = m_.time;
     medium_window_metrics(metrics);
     quasi_static_metrics(metrics, true);
@@ -494,6 +506,7 @@ class CoupledSolid final : public fsi::CoupledSolver {
   std::size_t loaded_ = 0;
   bool frozen_ = false;  // phase setting: not stepped
   long substeps_total_ = 0;
+  long marker_updates_at_start_ = 0;  // solver_.marker_updates() after this window's loads were applied
   MediumBox box_;                            // the medium's original box (invalid: none)
   mutable std::vector<std::uint8_t> alive_;  // per own particle: not eroded (medium metrics)
   long fields_every_ = 0;                    // windows between particle snapshots (0 = end only)

@@ -33,6 +33,7 @@ void SolidSolver::set_quasi_static(bool on) {
                     " integrator: this solver was built without it (a schedule phase setting "
                     "solid.dynamics builds both)");
   model_.params.quasi_static = on;
+  markers_valid_ = false;
   if (on) {
     model_.solved = false;  // the solved load is an older phase's
     integrator_ = quasi_static_.get();
@@ -51,7 +52,14 @@ long SolidSolver::advance(double t1, double max_dt) {
 }
 
 const SurfaceMarkers& SolidSolver::markers() {
+  // Positions and velocities move only in a step (model_.step) or a restore / checkpoint read /
+  // bond change (the bond epoch); anything else that edits them calls invalidate_markers().
+  if (markers_valid_ && model_.step == markers_step_ && model_.bond_epoch == markers_.epoch && !model_.bonds_changed)
+    return markers_;
   update_markers(model_, markers_);
+  markers_step_ = model_.step;
+  markers_valid_ = true;
+  ++marker_updates_;
   return markers_;
 }
 

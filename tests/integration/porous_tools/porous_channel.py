@@ -119,6 +119,10 @@ rep.check("phases_switch", int(list(phase[h["t1"] <= 0.05 + 1e-12]) == [0] * 5 a
                                all(phase[(h["t0"] >= 0.05 - 1e-12) & (h["t1"] <= 0.1 + 1e-12)] == 1) and
                                all(phase[h["t0"] >= 0.1 - 1e-12] == 2)), 1, 0, "equal")
 rep.check("rigid_not_stepped", float(h["solid.broken_bonds"][rigid].max()), 0, 0, "equal")
+# No solid work in the rigid phase: the frozen solid reuses its markers (solid.markers_recomputed
+# = 0 in every rigid window), while every moving window recomputes them.
+rep.check("rigid_markers_not_recomputed", float(h["solid.markers_recomputed"][rigid].max()), 0, 0, "equal")
+rep.check("moving_markers_recomputed", float(h["solid.markers_recomputed"][~rigid].min()), 1, 0, "equal")
 skipped = re.search(r"not resent \(unchanged, (\d+) transfers\)", text)  # the coupler's time breakdown
 rep.check("rigid_markers_not_resent", int(skipped.group(1)) if skipped else -1, 2 * 5, 0, "at_least")
 # Fracture.

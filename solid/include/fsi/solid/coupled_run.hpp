@@ -11,7 +11,8 @@
 // OUT/<name>/interface_r<rank>.csv (the markers with the tractions of the last window) and reports
 // metrics: max_displacement, broken_bonds, force_x/y/z (Σ t A of the last window), impulse_x/y/z
 // (Σ over windows of that force times the window), momentum_x/y/z (Σ ρ V v: equal to the impulse
-// for a free solid at rest initially), markers, markers_loaded, substeps_total, t_final.
+// for a free solid at rest initially), markers, markers_loaded, substeps_total, marker_updates
+// (surface-marker recomputations: none while the solid is frozen or unchanged), t_final.
 // Schedule phases may set "breaking" = true|false and "calibrate_exceedance" = p (s0 and G0
 // from the current bond stretches, calibration.hpp; docs/porous-results.md) (Advance.settings);
 // other keys are an error. Every window's metrics (porosity of the medium box, mean damage,

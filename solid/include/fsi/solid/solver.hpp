@@ -37,7 +37,11 @@ class SolidSolver {
   SolidSolver(SolidParams params, MPI_Comm comm, bool both_integrators = false);
   ~SolidSolver();
 
+  // Recomputed (update_markers) only when the state moved since the last call.
   const SurfaceMarkers& markers();
+  // The next markers() recomputes them (a caller edited positions or velocities directly).
+  void invalidate_markers() { markers_valid_ = false; }
+  long marker_updates() const { return marker_updates_; }  // recomputations since construction
   // Tractions in the order of the last markers() call; one entry per marker on this rank.
   void set_marker_tractions(std::span<const double> tx, std::span<const double> ty, std::span<const double> tz);
   long advance(double t1) { return integrator_->advance(t1); }
@@ -79,6 +83,9 @@ class SolidSolver {
   std::unique_ptr<QuasiStatic> quasi_static_;
   Integrator* integrator_ = nullptr;  // the active one (model_.params.quasi_static)
   SurfaceMarkers markers_;
+  bool markers_valid_ = false;
+  std::int64_t markers_step_ = 0;  // model_.step of the last recomputation
+  long marker_updates_ = 0;
   std::vector<double> fx_, fy_, fz_;  // marker force densities scattered to owned particles
 };
 
