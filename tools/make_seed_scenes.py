@@ -45,8 +45,11 @@ HEADER = """\
 # φ = 0.65). Measured on the first windows of each phase (φ = 0.65, 2026-12-21, 2 cores shared by
 # 4 agents): 1.1 s per rigid, 47 s per elastic, 54 s per fracture window, ~143 h in all, 97% of it
 # the solid (bench/RESULTS.md, "Porous channel: work-precision"); ./fsi run prints its estimate.
-# Not quasi-static: on main (2026-12-21) the quasi-static CG solve hit a non-finite residual on
-# mechanisms of the generated medium (loose grains held by a few bonds).
+# Not quasi-static, not even in the elastic phase alone (a [[schedule]] setting solid.dynamics =
+# "quasi-static" there, "dynamic" in the fracture phase, would do it): measured on this scene
+# (2026-12-21 evening) the first elastic window's solve stalled at relative residual 1 after 2084
+# passes (mechanism_ratio 1e-3) and had not converged after 4.5 min (0.01, tolerance 1e-6),
+# against 47 s per dynamic window (bench/RESULTS.md, "the quasi-static elastic phase").
 # Outputs every 500 windows (a 128 × 64 × 64 field file is ~20 MB), checkpoints every 1000.
 """
 

@@ -240,6 +240,9 @@ class CoupledSolid final : public fsi::CoupledSolver {
       if (ti < 0 || loads_.fields()[std::size_t(ti)].components != 3)
         throw fsi::UserError("fsi-solid expects \"traction:3\" from its partner");
       const auto t = loads_.field(std::size_t(ti));
+      if (t.size() != 3 * nm)  // the received set is the one sent last window: nothing may rebuild it before
+        throw std::logic_error("fsi-solid: " + std::to_string(t.size() / 3) + " tractions received for " +
+                               std::to_string(nm) + " markers (the marker set changed before the loads were applied)");
       for (std::size_t k = 0; k < nm; ++k) {
         for (int c = 0; c < 3; ++c) traction_[3 * k + std::size_t(c)] = t[3 * k + std::size_t(c)];
         tx_[k] = t[3 * k];

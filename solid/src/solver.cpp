@@ -40,7 +40,14 @@ void SolidSolver::set_quasi_static(bool on) {
   } else {
     integrator_ = verlet_.get();
   }
-  integrator_->compute_forces();  // of the current state (Verlet's first half kick needs them)
+  // The forces of the current state (Verlet's first half kick needs them), without breaking:
+  // bonds break in the window's steps, as in a run that was dynamic all along (whose forces at a
+  // window start come from the last step). Breaking here would change the marker set before the
+  // window's tractions, received for the old set, are applied.
+  const bool breaking = model_.params.breaking;
+  model_.params.breaking = false;
+  integrator_->compute_forces();
+  model_.params.breaking = breaking;
 }
 
 long SolidSolver::advance(double t1, double max_dt) {
