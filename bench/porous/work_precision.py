@@ -106,8 +106,8 @@ def figures(label, out, wall, cpu):
     fig.append((f"wp_{label}_permeability_rigid", s["permeability_rigid"], "m^2"))
     if h["phase"].max() >= 2:
         st = s.get("stress", {})
-        fig.append((f"wp_{label}_sigma_f_before", st["before fracture"]["sigma_f_0.997"], "(rho_f U_b^2)"))
-        fig.append((f"wp_{label}_sigma_f_after", st["after"]["sigma_f_0.997"], "(rho_f U_b^2)"))
+        fig.append((f"wp_{label}_sigma_f_before", st["before fracture"]["sigma_f_0.997"], "rho_f*U_b^2"))
+        fig.append((f"wp_{label}_sigma_f_after", st["after"]["sigma_f_0.997"], "rho_f*U_b^2"))
         fig.append((f"wp_{label}_broken_bonds", s["broken_bonds_last"], "bonds"))
         so = pc.read_window_metrics(os.path.join(out, "solid", "window_metrics.csv"))
         fig.append((f"wp_{label}_mean_damage", float(so["mean_damage"][-1]), "fraction"))

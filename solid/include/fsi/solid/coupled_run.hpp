@@ -13,8 +13,9 @@
 // (Σ over windows of that force times the window), momentum_x/y/z (Σ ρ V v: equal to the impulse
 // for a free solid at rest initially), markers, markers_loaded, substeps_total, marker_updates
 // (surface-marker recomputations: none while the solid is frozen or unchanged), t_final.
-// Schedule phases may set "breaking" = true|false and "calibrate_exceedance" = p (s0 and G0
-// from the current bond stretches, calibration.hpp; docs/porous-results.md) (Advance.settings);
+// Schedule phases may set "breaking" = true|false, "calibrate_exceedance" = p (s0 and G0
+// from the current bond stretches, calibration.hpp; docs/porous-results.md) and "dynamics" =
+// dynamic|quasi-static (the integrator from that phase on) (Advance.settings);
 // other keys are an error. Every window's metrics (porosity of the medium box, mean damage,
 // broken bonds, force on the medium, critical stretch) also go to OUT/<name>/window_metrics.csv.
 namespace fsi::solid {

@@ -53,7 +53,8 @@ class SolidSolver {
   double dt() const { return model_.dt; }
   void set_breaking(bool on) { model_.params.breaking = on; }
   // Switches the active integrator (a solver built with both_integrators; else a UserError when
-  // it differs from the scene's). Verlet starts from the current state's forces and velocities;
+  // it differs from the scene's). Verlet starts from the current state's velocities and forces
+  // (computed without breaking: bonds break in the window's steps);
   // the quasi-static one solves in its next window whatever the load (no skip on a stale load).
   void set_quasi_static(bool on);
   // The quasi-static integrator when this solver has one (active or not), else null.
