@@ -52,19 +52,19 @@ sets = ["fluid.grid=[32,16,16]", f"solid.spacing={ds}", "fluid.dt=0.01", "coupli
         "run.end_time=0.2", "schedule[1].start=0.05", "schedule[2].start=0.1",
         "schedule[2].settings=[\"solid.breaking=true\", \"solid.calibrate_exceedance=0.05\"]",
         "output.fields_every=10", "checkpoint.every=15", "checkpoint.on_stop=false", "solid.shape[1].min=[0.025,-0.01875,0.0]"]
-if quasi_static:
+if quasi_static or qs_elastic:
     # E = 1e9 (the seed's): at the demo's 1e7 the first elastic window's equilibrium moves the
     # block by ~2 Δ_s at once, and the window-mean velocity sent to the fluid (~1.4 m/s against
     # U_b = 0.1 m/s) makes the serial-explicit coupling diverge (bench/RESULTS.md, qsmech).
     # mechanism_ratio = 0.01: at the default 1e-3 the re-equilibration after the first fracture
     # window's breaking (exceedance 0.05, every bond beyond s0 at once) stalls on the weakly held
     # particles it leaves (measured; 0.01 removes them and the cascade runs to its end).
-    sets += ['solid.dynamics="quasi-static"', "solid.youngs_modulus=1e9", "solid.quasi_static.tolerance=1e-6",
-             "solid.quasi_static.mechanism_ratio=0.01"]
+    sets += ["solid.youngs_modulus=1e9", "solid.quasi_static.tolerance=1e-6", "solid.quasi_static.mechanism_ratio=0.01"]
+if quasi_static:
+    sets += ['solid.dynamics="quasi-static"']
 if qs_elastic:
-    # The seed's E = 1e9 and damping (configs/seed/), quasi-static elastic windows, dynamic fracture.
-    sets += ["solid.youngs_modulus=1e9", "solid.damping=13000", "solid.quasi_static.tolerance=1e-6",
-             "solid.quasi_static.mechanism_ratio=0.01",
+    # The seed's damping (configs/seed/), quasi-static elastic windows, dynamic fracture.
+    sets += ["solid.damping=13000",
              'schedule[1].settings=["fluid.frozen_markers=false", "solid.frozen=false", "solid.breaking=false", '
              '"solid.dynamics=quasi-static"]',
              'schedule[2].settings=["solid.breaking=true", "solid.calibrate_exceedance=0.05", "solid.dynamics=dynamic"]']
@@ -83,23 +83,21 @@ m = re.search(r"fsi-solid: (\d+) particles not connected to a clamp removed", te
 loose = int(m.group(1)) if m else 0
 m = re.search(r"fsi-solid: quasi-static: (\d+) mechanism particles removed at the start", text)
 mech = int(m.group(1)) if m else 0
-if qs_elastic:
-    elastic = (h["t0"] >= 0.05 - 1e-12) & (h["t1"] <= 0.1 + 1e-12)
-    fracture = h["t0"] >= 0.1 - 1e-12
-    sel = (so["t"] > 0.05 + 1e-12) & (so["t"] <= 0.1 + 1e-12)  # the solid's rows of the elastic windows
+if quasi_static or qs_elastic:
     rep.value("mechanism_particles_start", mech)
-    rep.check("qs_elastic_windows_solved", int(all(so["qs_passes"][sel] > 0)), 1, 0, "equal")
-    rep.check("qs_elastic_one_substep", float(h["substeps_second"][elastic].max()), 1, 0, "equal")
-    rep.check("dynamic_fracture_no_qs_passes", float(so["qs_passes"][so["t"] > 0.1 + 1e-12].max()), 0, 0, "equal")
-    rep.check("dynamic_fracture_subcycled", float(h["substeps_second"][fracture].min()), 100, 0, "at_least")
-    loose += mech
-if quasi_static:
-    rep.value("mechanism_particles_start", mech)
-    solved = so["qs_passes"] > 0  # (0 passes: a skipped solve)
+    solved = so["qs_passes"] > 0  # (0 passes: a skipped solve, or a dynamic window)
     rep.check("qs_every_window_converged", float(so["qs_residual"][solved].max()), 1e-6, 0, "at_most")
     rep.value("qs_passes_total", float(so["qs_passes"].sum()))
     rep.value("mechanism_particles_after_start", float(so["mechanism_particles_window"].sum()))
     loose += mech  # both eroded at the start
+if qs_elastic:
+    elastic = (h["t0"] >= 0.05 - 1e-12) & (h["t1"] <= 0.1 + 1e-12)
+    fracture = h["t0"] >= 0.1 - 1e-12
+    sel = (so["t"] > 0.05 + 1e-12) & (so["t"] <= 0.1 + 1e-12)  # the solid's rows of the elastic windows
+    rep.check("qs_elastic_windows_solved", int(all(so["qs_passes"][sel] > 0)), 1, 0, "equal")
+    rep.check("qs_elastic_one_substep", float(h["substeps_second"][elastic].max()), 1, 0, "equal")
+    rep.check("dynamic_fracture_no_qs_passes", float(so["qs_passes"][so["t"] > 0.1 + 1e-12].max()), 0, 0, "equal")
+    rep.check("dynamic_fracture_subcycled", float(h["substeps_second"][fracture].min()), 100, 0, "at_least")
 box = 0.075 * 0.1 * 0.1
 ghost = int(round(0.075 / ds)) * 3 * int(round(0.1 / ds))  # the clamped layer, 3 Δ_s below the floor
 rep.check("porosity_first", float(so["porosity"][0]), 1 - (n - ghost - loose) * ds**3 / box, 1e-12, "abs")

@@ -72,14 +72,17 @@ TEST(SolidCheckpoint, RestartIsBitwiseIdentical) {
   }
 }
 
+// Two 4 mm contact blocks 4 mm apart along x (a gap larger than δ = 3Δ: no bond between them).
+const char* const kTwoSeparateBlocks =
+    "[solid]\nspacing = 1e-3\ncontact = true\n"
+    "[[solid.shape]]\nkind = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [0.004, 0.004, 0.004]\n"
+    "[[solid.shape]]\nkind = \"box\"\nmin = [0.008, 0.0, 0.0]\nmax = [0.012, 0.004, 0.004]\n"
+    "[[solid.shape]]\nkind = \"box\"\nop = \"subtract\"\nmin = [0.004, 0.0, 0.0]\nmax = [0.008, 0.004, 0.004]\n";
+
 TEST(SolidContact, SeparateBlocksRepelWithoutBonds) {
   // Two blocks 2 spacings apart (farther than δ? no: bonded pairs are only inside each block
   // because the gap is larger than δ = 3Δ); move them together and check the repulsion.
-  const std::string text =
-      "[solid]\nspacing = 1e-3\ncontact = true\n"
-      "[[solid.shape]]\nkind = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [0.004, 0.004, 0.004]\n"
-      "[[solid.shape]]\nkind = \"box\"\nmin = [0.008, 0.0, 0.0]\nmax = [0.012, 0.004, 0.004]\n"
-      "[[solid.shape]]\nkind = \"box\"\nop = \"subtract\"\nmin = [0.004, 0.0, 0.0]\nmax = [0.008, 0.004, 0.004]\n";
+  const std::string text = kTwoSeparateBlocks;
   SolidModel m(test::params_from_text(text), MPI_COMM_WORLD);
   for (std::size_t i = 0; i < std::size_t(m.n_own); ++i)
     m.vx[i] = m.X0[i] < 0.006 ? 5.0 : -5.0;
@@ -115,11 +118,7 @@ TEST(SolidContact, ErodedMaterialTouchesNothingOnAnyRank) {
   // where it stood: its momentum stays that of the kick (no contact force), and on several
   // ranks, where the right block's particles are ghosts of the left block's owners, the run is
   // the one-rank run bit for bit (an eroded ghost that still pushed would break both).
-  const std::string text =
-      "[solid]\nspacing = 1e-3\ncontact = true\n"
-      "[[solid.shape]]\nkind = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [0.004, 0.004, 0.004]\n"
-      "[[solid.shape]]\nkind = \"box\"\nmin = [0.008, 0.0, 0.0]\nmax = [0.012, 0.004, 0.004]\n"
-      "[[solid.shape]]\nkind = \"box\"\nop = \"subtract\"\nmin = [0.004, 0.0, 0.0]\nmax = [0.008, 0.004, 0.004]\n";
+  const std::string text = kTwoSeparateBlocks;
   SolidModel par(test::params_from_text(text), MPI_COMM_WORLD);
   SolidModel ser(test::params_from_text(text), MPI_COMM_SELF);
   double p0 = 0.0;
