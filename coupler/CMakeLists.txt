@@ -16,6 +16,7 @@ endif()
 add_library(fsi_coupler STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/coupler_schema.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/phase_plan.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/steady_watch.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/checkpoint_store.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/peer_participant.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/launch_plan.cpp

@@ -18,6 +18,7 @@
 #include "coupler/checkpoint_store.hpp"
 #include "coupler/peer_participant.hpp"
 #include "coupler/phase_plan.hpp"
+#include "coupler/steady_watch.hpp"
 #include "fsi/error.hpp"
 #include "fsi/exit_status.hpp"
 #include "fsi/output.hpp"
@@ -65,26 +66,50 @@ struct LoopState {
   double t = 0.0;           // start of the next window, s
   std::size_t phase = 0;
   double window_size = 0.0;  // next window size, s (adaptive windows change it)
+  std::vector<std::pair<std::size_t, double>> steady_ends;  // (phase, t): phases ended steady
+  std::size_t watched_phase = ~std::size_t(0);             // the phase `steady` watches
 };
 
-std::string save_state(const LoopState& s, const CouplingScheme& scheme) {
+// v2 adds the steady-phase ends and the watched metric's recent values (v1 still reads).
+std::string save_state(const LoopState& s, const SteadyWatch& steady, const CouplingScheme& scheme) {
   std::ostringstream o;
-  o << "fsi-coupler-state v1\n" << s.window << " " << hexfloat(s.t) << " " << s.phase << " "
+  o << "fsi-coupler-state v2\n" << s.window << " " << hexfloat(s.t) << " " << s.phase << " "
     << hexfloat(s.window_size) << "\n"
+    << s.steady_ends.size();
+  for (const auto& [p, t] : s.steady_ends) o << " " << p << " " << hexfloat(t);
+  o << " " << static_cast<long long>(s.watched_phase == ~std::size_t(0) ? -1 : std::int64_t(s.watched_phase)) << " "
+    << steady.save() << "\n"
     << scheme.save();
   return o.str();
 }
 
-LoopState load_state(const std::string& bytes, std::string& scheme_bytes) {
+LoopState load_state(const std::string& bytes, SteadyWatch& steady, std::string& scheme_bytes) {
   std::istringstream in(bytes);
   std::string magic, version, t_hex, w_hex;
   LoopState s;
   in >> magic >> version >> s.window >> t_hex >> s.phase >> w_hex;
-  if (magic != "fsi-coupler-state" || version != "v1" || !in)
+  if (magic != "fsi-coupler-state" || (version != "v1" && version != "v2") || !in)
     throw UserError("checkpoint coupler state is not readable (wrong version or damaged)");
   s.t = std::strtod(t_hex.c_str(), nullptr);
   s.window_size = std::strtod(w_hex.c_str(), nullptr);
   in.get();  // the newline
+  if (version == "v2") {
+    std::size_t n = 0;
+    in >> n;
+    for (std::size_t k = 0; k < n && in; ++k) {
+      std::size_t p = 0;
+      std::string t;
+      in >> p >> t;
+      s.steady_ends.emplace_back(p, std::strtod(t.c_str(), nullptr));
+    }
+    long long watched = -1;
+    in >> watched;
+    std::string line;
+    std::getline(in >> std::ws, line);
+    if (!in) throw UserError("checkpoint coupler state is not readable (damaged steady-phase record)");
+    s.watched_phase = watched < 0 ? ~std::size_t(0) : std::size_t(watched);
+    steady.load(line);
+  }
   scheme_bytes.assign(std::istreambuf_iterator<char>(in), {});
   return s;
 }
@@ -97,6 +122,7 @@ void copy_history(const fs::path& from, const fs::path& to, std::int64_t next_wi
 class ProgressLine {
  public:
   ProgressLine(double t_end, double interval) : t_end_(t_end), interval_(interval), start_(wall_seconds()) {}
+  void set_end(double t_end) { t_end_ = t_end; }  // a steady phase end brought it forward
   // The rate and ETA follow the recent windows (an exponential average over the print
   // intervals): phases differ in cost (a rigid phase is ~10x cheaper than a fracture phase), so
   // the run's mean rate would promise too early an end.
@@ -183,6 +209,7 @@ class CouplerRun {
         enter_phase(w.phase);
         const WindowStats s = run_window(w);
         record(w, s);
+        end_phase_if_steady(w, s);
         checkpoint_if_due();
       }
       if (checkpoint_on_stop_ && st_.window > 0) checkpoint();
@@ -229,7 +256,7 @@ class CouplerRun {
 
   // The first phase's scheme from t = 0, or the last complete checkpoint of --restart.
   void start_or_restart() {
-    st_ = LoopState{0, 0.0, phase_at(phases_, 0.0), window_};
+    st_ = LoopState{0, 0.0, phase_at(phases_, 0.0), window_, {}, ~std::size_t(0)};
     scheme_ = make_phase_scheme(st_.phase);
     const fs::path history_path = out_dir_ / "history.csv";
     bool append_history = false;
@@ -238,7 +265,9 @@ class CouplerRun {
       for (const auto& why : choice.skipped) std::printf("[coupler] --restart: skipping checkpoint %s\n", why.c_str());
       const fs::path* dir = &choice.dir;
       std::string scheme_bytes;
-      st_ = load_state(CheckpointStore::read_coupler_state(*dir), scheme_bytes);
+      st_ = load_state(CheckpointStore::read_coupler_state(*dir), steady_, scheme_bytes);
+      for (const auto& [p, t] : st_.steady_ends) bring_forward(phases_, p, t, t_end_, window_, adaptive_);
+      progress_.set_end(t_end_);
       scheme_ = make_phase_scheme(st_.phase);
       scheme_->load(scheme_bytes);
       for (PeerParticipant* p : peers()) p->link().start_restore(fs::absolute(*dir).string());
@@ -332,6 +361,34 @@ class CouplerRun {
     progress_.update(s, t_start_, !more_windows());
   }
 
+  // A phase with steady_metric ends at the first window edge where the metric's range over the
+  // last steady_span is at most steady_tolerance times its value: the next phase starts now,
+  // every later one and the run's end move forward by the time saved.
+  void end_phase_if_steady(const PlannedWindow& w, const WindowStats& s) {
+    const Phase& ph = phases_[w.phase];
+    if (ph.steady.participant.empty()) return;
+    if (st_.watched_phase != w.phase) {
+      st_.watched_phase = w.phase;
+      const double windows = adaptive_ ? 64.0 : std::ceil(ph.steady.span / window_);
+      steady_.reset(std::size_t(windows) + 2);
+    }
+    const auto& metrics = ph.steady.participant == first_->name() ? s.first.metrics : s.second.metrics;
+    const auto it = metrics.find(ph.steady.key);
+    if (it == metrics.end())
+      ph.source->fail("steady_metric", "'" + ph.steady.participant + "." + ph.steady.key + "' is not a window metric of " +
+                                           ph.steady.participant + " (history.csv's columns are)");
+    if (!steady_.add(st_.t, it->second, ph.steady.span, ph.steady.tolerance, eps_)) return;
+    const std::string next = w.phase + 1 < phases_.size() ? "'" + phases_[w.phase + 1].name + "' starts now" : "the run ends";
+    const double saved = bring_forward(phases_, w.phase, st_.t, t_end_, window_, adaptive_);
+    st_.steady_ends.emplace_back(w.phase, st_.t);
+    progress_.set_end(t_end_);
+    std::printf("[coupler] t = %.6g s: phase '%s' is steady (%s.%s varied by %.3g <= %.3g over %.6g s): %s, %.6g s "
+                "early; the run ends at t = %.6g s\n",
+                st_.t, ph.name.c_str(), ph.steady.participant.c_str(), ph.steady.key.c_str(), steady_.last_change(),
+                ph.steady.tolerance, ph.steady.span, next.c_str(), saved, t_end_);
+    std::fflush(stdout);
+  }
+
   void checkpoint_if_due() {
     if (checkpoint_every_ > 0 && st_.window % checkpoint_every_ == 0 && more_windows()) checkpoint();
   }
@@ -353,7 +410,7 @@ class CouplerRun {
       }
     }
     if (failure) std::rethrow_exception(failure);
-    pending.commit(save_state(st_, *scheme_));
+    pending.commit(save_state(st_, steady_, *scheme_));
   }
 
   // Blow-up, convergence failure, bad input: stop the participants cleanly (final outputs).
@@ -449,11 +506,13 @@ class CouplerRun {
   const fsi::ProgramArgs& args_;
   const double wall_start_ = wall_seconds();
   const fs::path out_dir_;
-  const double t_end_, window_;  // s
+  double t_end_;         // s (a steady phase end brings it forward)
+  const double window_;  // s
   const bool adaptive_;
   const double eps_;  // s, tolerance on time comparisons
   const std::pair<Side, Side> sides_;
-  const std::vector<Phase> phases_;
+  std::vector<Phase> phases_;  // (a steady phase end moves the later starts)
+  SteadyWatch steady_;          // the metric of a phase with steady_metric
   const CheckpointStore store_;
   const std::int64_t checkpoint_every_;
   const bool checkpoint_on_stop_;

@@ -69,6 +69,14 @@ const fsi::config::Schema& coupler_schema() {
            {"settings", Type::StringList, "[]", "",
             "Participant settings switched at the phase start, as \"participant.key=value\" (e.g. "
             "\"solid.breaking=true\"); each participant documents the keys it accepts."},
+           {"steady_metric", Type::String, "\"\"", "",
+            "End this phase before the next start once this window metric (\"participant.key\", a "
+            "history.csv column, e.g. \"fluid.permeability\") is steady; every later phase and "
+            "run.end_time move forward by the time saved (empty = the phase runs to the next start)."},
+           {"steady_tolerance", Type::Real, "1e-4", "",
+            "Steady: at a window end, max - min of the metric over the last steady_span <= "
+            "steady_tolerance |m(t)|.", 0.0, {}, {}, true},
+           {"steady_span", Type::Real, "0.0", "s", "Span of the steady test (> 0 with steady_metric).", 0.0},
        },
        true},
       {"verification",

@@ -60,6 +60,18 @@ std::vector<Phase> make_phases(const fsi::config::Scene& scene) {
     if (!s.string("acceleration").empty()) next.scheme.acceleration.method = s.string("acceleration");
     if (s.integer("substeps_first") > 0) next.substeps_first = int(s.integer("substeps_first"));
     if (s.integer("substeps_second") > 0) next.substeps_second = int(s.integer("substeps_second"));
+    next.steady = {};
+    next.source = s;
+    const std::string steady = s.string("steady_metric");
+    if (!steady.empty()) {
+      const auto dot = steady.find('.');
+      bool known = false;
+      for (const auto& part : scene.tables("participant")) known |= dot != std::string::npos && part.string("name") == steady.substr(0, dot);
+      if (!known || dot + 1 >= steady.size())
+        s.fail("steady_metric", "'" + steady + "' must be \"participant.key\" with a [[participant]] name (a history.csv column)");
+      if (!(s.real("steady_span") > 0.0)) s.fail("steady_span", "set steady_span > 0 (s) with steady_metric");
+      next.steady = {steady.substr(0, dot), steady.substr(dot + 1), s.real("steady_tolerance"), s.real("steady_span")};
+    }
     next.settings.clear();
     for (const auto& entry : s.strings("settings")) {
       const auto dot = entry.find('.'), eq = entry.find('=');
@@ -71,6 +83,30 @@ std::vector<Phase> make_phases(const fsi::config::Scene& scene) {
     else phases.push_back(next);
   }
   return phases;
+}
+
+double bring_forward(std::vector<Phase>& phases, std::size_t p, double t, double& t_end, double window, bool adaptive) {
+  if (p + 1 >= phases.size()) {
+    const double saved = t_end - t;
+    t_end = t;
+    return saved;
+  }
+  const double saved = phases[p + 1].start - t;
+  if (saved <= 0.0) return 0.0;
+  if (adaptive) {
+    for (std::size_t q = p + 1; q < phases.size(); ++q) phases[q].start -= saved;
+    phases[p + 1].start = t;
+    t_end -= saved;
+    return saved;
+  }
+  // Fixed windows end at n * window exactly: keep every start and an aligned end on such edges.
+  const auto edge = [window](double s) { return std::llround(s / window); };
+  const long long shift = edge(phases[p + 1].start) - edge(t);
+  for (std::size_t q = p + 1; q < phases.size(); ++q) phases[q].start = double(edge(phases[q].start) - shift) * window;
+  const double n_end = t_end / window;
+  const bool aligned = std::abs(n_end - std::round(n_end)) <= 1e-9 * std::max(1.0, n_end);
+  t_end = aligned ? double(edge(t_end) - shift) * window : t_end - double(shift) * window;
+  return double(shift) * window;
 }
 
 std::size_t phase_at(const std::vector<Phase>& phases, double t) {

@@ -178,6 +178,19 @@ void read_checkpoint(SolidModel& m, const std::filesystem::path& path) {
     if (std::uint8_t(mbuf[g]) > std::uint8_t(Motion::Fragment))
       throw UserError(file + " has a damaged particle motion (value " + std::to_string(int(mbuf[g])) +
                       " of particle " + std::to_string(g) + ")");
+  // Material this scene removes at the start (loose clusters; with a quasi-static integrator also
+  // mechanisms) stays removed for the whole run: a checkpoint that has it back was written by a
+  // different scene, and restoring it would hand the solver the untreated medium.
+  long long back = 0;
+  for (std::size_t i = 0; i < std::size_t(m.n_own); ++i)
+    back += m.motion[i] == Motion::Eroded && mbuf[std::size_t(m.block.first) + i] != Motion::Eroded;
+  MPI_Allreduce(MPI_IN_PLACE, &back, 1, MPI_LONG_LONG, MPI_SUM, m.comm);
+  if (back > 0)
+    throw UserError("solid.dynamics: " + std::to_string(back) + " particles this scene removes at the start (loose " +
+                    "material, and mechanisms when a phase is quasi-static) are not removed in " + file +
+                    ": it was written by a run that did not remove them (a solid.dynamics = \"quasi-static\" " +
+                    "setting, in [solid] or a [[schedule]] phase, adds the mechanism removal); restart with the " +
+                    "scene that wrote it");
   for (std::size_t i = 0; i < std::size_t(m.n_own); ++i) {
     m.motion[i] = mbuf[std::size_t(m.block.first) + i];
     if (m.motion[i] == Motion::Eroded) m.marker_allowed[i] = 0;

@@ -31,3 +31,10 @@ add_test(NAME integration_porous_channel_reduced_qs_elastic
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous_channel.py --root ${CMAKE_SOURCE_DIR}
           --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/porous_channel_qs_elastic --qs-elastic)
 set_tests_properties(integration_porous_channel_reduced_qs_elastic PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)
+# A rigid phase that ends once the permeability is steady ([[schedule]] steady_metric): the switch
+# window against the criterion recomputed from history.csv, the later phases moved forward, and
+# restarts before and after the early end bit for bit.
+add_test(NAME integration_porous_steady_phase
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/steady_phase.py --root ${CMAKE_SOURCE_DIR}
+          --bin ${CMAKE_BINARY_DIR}/bin --work ${CMAKE_CURRENT_BINARY_DIR}/steady_phase)
+set_tests_properties(integration_porous_steady_phase PROPERTIES LABELS "integration" TIMEOUT 300 RUN_SERIAL TRUE)

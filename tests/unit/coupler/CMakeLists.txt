@@ -26,3 +26,13 @@ gtest_discover_tests(test_coupling_alloc
   TEST_PREFIX "coupler."
   PROPERTIES LABELS "unit" TIMEOUT 60
   DISCOVERY_TIMEOUT 30)
+
+# The coupler program's schedule (fsi_coupler): steady phase ends.
+if(TARGET fsi_coupler)
+  add_executable(test_coupler_phases test_phase_plan.cpp)
+  target_link_libraries(test_coupler_phases PRIVATE fsi_coupler GTest::gtest_main)
+  gtest_discover_tests(test_coupler_phases
+    TEST_PREFIX "coupler."
+    PROPERTIES LABELS "unit" TIMEOUT 60
+    DISCOVERY_TIMEOUT 30)
+endif()

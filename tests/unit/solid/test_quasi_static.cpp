@@ -129,6 +129,26 @@ TEST(SolidQuasiStatic, CheckpointRestartIsBitwise) {
   }
 }
 
+// A checkpoint of a run that did not remove what this scene removes at the start (a dynamic-only
+// run, restarted into a scene with a quasi-static phase) is refused, naming solid.dynamics.
+TEST(SolidQuasiStatic, CheckpointWithoutTheStartRemovalIsRefused) {
+  const auto text = clamped_bar();
+  SolidModel a(test::params_from_text(text, qs_settings({})), MPI_COMM_WORLD);
+  const std::filesystem::path file = "solid_unit_qs_removal_checkpoint.bin";
+  write_checkpoint(a, file);  // nothing removed
+  SolidModel b(test::params_from_text(text, qs_settings({})), MPI_COMM_WORLD);
+  if (b.rank == 0) b.motion[0] = Motion::Eroded;  // removed at the start of this run (one particle)
+  try {
+    read_checkpoint(b, file);
+    FAIL() << "the checkpoint was accepted";
+  } catch (const fsi::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("solid.dynamics"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1 particles"), std::string::npos) << e.what();
+  }
+  SolidModel c(test::params_from_text(text, qs_settings({})), MPI_COMM_WORLD);
+  EXPECT_NO_THROW(read_checkpoint(c, file)) << "the same start: accepted";
+}
+
 // fragments = "dynamic": block B of solid_qs_fragments.toml, joined to the clamped block A by a
 // 2 x 2 neck and pulled off, is stepped, not eroded; a repeated window after a restore and a checkpoint restart
 // reproduce it bit for bit.
