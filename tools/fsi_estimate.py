@@ -151,7 +151,8 @@ def estimate(scene, load=None):
     else:
         dt = float(so.get("dt", 0.0)) or float(so.get("dt_safety", 0.8)) * C_DT * h * math.sqrt(rho / e)
         substeps = math.ceil(window / dt - 1e-9)
-    res = {"load_share": scale * LOAD_SHARE_REF, "windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
+    res = {"steady_ends": [str(e.get("name", "")) for e in scene.get("schedule", []) if e.get("steady_metric")],
+           "load_share": scale * LOAD_SHARE_REF, "windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
            "markers": markers, "bonds_per_particle": bonds}
     for name, t0, t1, frozen, breaking in phases(scene, solid_p["name"] if solid_p else None):
         n = math.ceil((t1 - t0) / window - 1e-9)
@@ -177,7 +178,10 @@ def duration(s):
 
 
 def line(est):
-    return (f"estimate: {est['windows']} windows, ~{duration(est['total_s'])} (fluid {duration(est['fluid_s'])}, "
+    bound = "at most " if est.get("steady_ends") else ""  # a steady phase end shortens the run
+    ends = (f"; phase {', '.join(est['steady_ends'])} ends earlier once steady ([[schedule]] steady_metric)"
+            if est.get("steady_ends") else "")
+    return (f"estimate: {bound}{est['windows']} windows, ~{duration(est['total_s'])}{ends} (fluid {duration(est['fluid_s'])}, "
             f"solid {duration(est['solid_s'])}; at {est['load_share']:.2g} runnable per core (load); "
             f"~{est['particles']:.3g} particles, ~{est['markers']:.3g} markers; "
             f"per window " + ", ".join(f"{p['name']} {p['s_per_window']:.3g} s" for p in est["phases"])

@@ -12,11 +12,13 @@ run end to end, one after another, and its cost and outputs printed as benchmark
 
 The outputs are deterministic (the same in every repeat); the times are what the repeats vary.
 Variants (VARIANTS below; the first word of each is its label):
-- default: the demo as shipped (64 × 32 × 32, implicit diffusion, window = Δt = 5 ms, dynamic solid);
+- default: the demo as shipped (64 × 32 × 32, implicit diffusion, window = Δt = 5 ms, dynamic solid,
+  the rigid phase until the permeability is steady);
 - explicit: explicit diffusion, four 1.25 ms fluid steps per 5 ms window;
 - grid48: 48 × 24 × 24 (Δ = Δ_s = 4.17 mm), the whole run;
-- rigid64/96/128: the rigid phase only at Δt = 2.5 ms on 64 × 32 × 32, 96 × 48 × 48, 128 × 64 × 64:
-  the permeability's grid convergence;
+- rigid64/96/128: the rigid phase only, its first 0.3 s (t0 = 1 s) at Δt = 2.5 ms on 64 × 32 × 32,
+  96 × 48 × 48, 128 × 64 × 64: the permeability's grid convergence at equal time (a transient k,
+  too short for the steady end);
 - e9_dynamic / e9_qs_elastic: the seed's material (E = 1e9, damping 13 000 1/s) on a shortened
   schedule (rigid 0–0.3 s, elastic 0.3–0.35 s, fracture 0.35–0.4 s) with the dynamic solid, and
   with the quasi-static solid in the elastic phase and the dynamic one in the fracture phase.

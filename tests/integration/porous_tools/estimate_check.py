@@ -43,7 +43,7 @@ if rc != 0:
     print(text[-3000:])
 rep.check("exit_code", rc, 0, 0, "equal")
 rep.value("run_seconds", secs)
-line = re.search(r"^estimate: (\d+) windows, .*$", text, re.M)
+line = re.search(r"^estimate: (?:at most )?(\d+) windows, .*$", text, re.M)
 print(line.group(0) if line else "no estimate line in the output")
 rep.check("estimate_printed", 1.0 if line else 0.0, 1.0, 0, "equal")
 rep.check("estimate_windows", int(line.group(1)) if line else -1, 12, 0, "equal")
