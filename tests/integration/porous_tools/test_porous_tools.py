@@ -6,7 +6,9 @@
 - porous_calibrate.py: a lattice under x' = X + a X e_x + b Y e_x, whose bond stretches per
   lattice offset are known in closed form (count of pairs per offset = Π (N_d − |n_d|));
 - porous_ensemble.py: a stand-in runner, 3 seeds at once (--jobs 2) and one failing seed:
-  mean and standard deviation exact, the bracket overrides passed, the failure reported.
+  mean and standard deviation exact, the bracket overrides passed, the failure reported;
+- steady_end.py: k(t) = 1 + e^{-t/τ} with τ = span, whose range over a span, e^{-t/τ}(e − 1),
+  reaches tol (1 + e^{-t/τ}) at t = τ ln((e − 1 − tol)/tol): the first window edge past it.
 usage: test_porous_tools.py --root SRC --work DIR
 """
 import argparse
@@ -169,6 +171,27 @@ ov = open(os.path.join(ens + "_e", "p0.6_e0.003_s1", "overrides.txt")).read().sp
 check('schedule[1].settings=["solid.breaking=true",' in ov and '"solid.calibrate_exceedance=0.003"]' in ov,
       "the calibrating phase's exceedance rewritten: " + " ".join(ov))
 check(os.path.exists(os.path.join(ens + "_e", "ensemble_p0.6_e0.003.csv")), "ensemble_p0.6_e0.003.csv written")
+
+# ---------------------------------------------------------------- steady_end.py
+st = os.path.join(args.work, "steady")
+os.makedirs(st)
+dt, tau, tol = 0.01, 0.1, 1e-3
+with open(os.path.join(st, "history.csv"), "w") as f:
+    f.write("window,t0,t1,phase,fluid.permeability\n")
+    for n in range(151):
+        t1 = n * dt
+        f.write(f"{n},{max(0.0, t1 - dt)!r},{t1!r},{0 if n < 120 else 1},{1.0 + np.exp(-t1 / tau)!r}\n")
+p = run(["/usr/bin/python3", os.path.join(TOOLS, "steady_end.py"), st, "--tolerance", str(tol), "--span", str(tau),
+         "--json", os.path.join(st, "steady.json")])
+check(p.returncode == 0, "steady_end.py exits 0: " + p.stderr.strip()[-300:])
+row = json.load(open(os.path.join(st, "steady.json")))[0]
+t_star = tau * np.log((np.e - 1 - tol) / tol)
+check(row["t"] is not None and t_star <= row["t"] < t_star + dt, f"steady at the first edge past {t_star:.4f} s: {row['t']}")
+check(near(row["value"], 1.0 + np.exp(-row["t"] / tau), 1e-12), "the value there")
+check(near(row["difference_from_last"], (row["value"] - (1.0 + np.exp(-1.19 / tau))) / (1.0 + np.exp(-1.19 / tau)), 1e-9),
+      "against the phase's last value (window 119, t = 1.19 s)")
+p = run(["/usr/bin/python3", os.path.join(TOOLS, "steady_end.py"), st, "--metric", "fluid.nothing"])
+check(p.returncode == 1 and "no column" in p.stderr, "a missing column is refused")
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
