@@ -36,27 +36,34 @@ HEADER = """\
 #   - window = one fluid step of 2e-3 s (convective CFL ≈ 0.5 at pore velocities ≈ 0.4 m/s;
 #     t0 = h/U_b = 1 s). The seed's schedule in fluid steps, as times: rigid steps 0–10 000
 #     (0–20 s), elastic without breaking to step 15 000 (20–30 s), fracture 5 000 steps
-#     (30–40 s); 20 000 windows. At the start of the fracture phase s0 is calibrated so that
-#     {pct:g}% of the intact bonds exceed it (G0 = 6Eδ s0²/5, solid/calibration.json).
+#     (30–40 s); 20 000 windows. The rigid phase ends earlier once the permeability is steady
+#     (it varies by at most 0.03% over 0.5 t0); the elastic and fracture phases keep their 5 000
+#     windows each and the run ends that much earlier. Measured at φ = 0.65 (2026-12-21, 128 ×
+#     64 × 64 to 20 s, tools/steady_end.py): it ends at 6.7 s (3 346 windows), k +0.28% from its
+#     value at 20 s, 6 650 rigid windows (~37 min) saved. At the start of the fracture phase s0 is
+#     calibrated so that {pct:g}% of the intact bonds exceed it (G0 = 6Eδ s0²/5,
+#     solid/calibration.json).
 # Solid: dynamic (velocity Verlet sub-cycling) with mass-proportional damping α = 13 000 1/s,
 # the demo's overdamped α = 1300 1/s scaled with the wave speed √(E/ρ_s) (10× at 100× E), so
 # each window's response is quasi-static and the serial-explicit coupling stays stable. At
 # E = 1e9 the stable step is 1.96e-6 s: 1020 substeps per window over ~50–100k particles (78k at
 # φ = 0.65). Measured on the first windows of each phase (φ = 0.65, 2026-12-21, 2 cores shared by
-# 4 agents): 1.1 s per rigid, 47 s per elastic, 54 s per fracture window, ~143 h in all, 97% of it
+# 4 agents): 1.1 s per rigid, 47 s per elastic, 54 s per fracture window, ~141 h in all with the
+# steady rigid end (143 h with the fixed 20 s), 97% of it
 # the solid (bench/RESULTS.md, "Porous channel: work-precision"); ./fsi run prints its estimate.
 # Not quasi-static, not even in the elastic phase alone (a [[schedule]] setting solid.dynamics =
 # "quasi-static" there, "dynamic" in the fracture phase, would do it): measured on this scene
-# (2026-12-21 evening) the first elastic window's solve stalled at relative residual 1 after 2084
-# passes (mechanism_ratio 1e-3) and had not converged after 4.5 min (0.01, tolerance 1e-6),
-# against 47 s per dynamic window (bench/RESULTS.md, "the quasi-static elastic phase").
+# (2026-12-21, tolerance 1e-6) the first elastic window's solve stops at relative residual 1
+# after ~2 000 passes (its first Newton step rejected: two-level preconditioner, with or without
+# contact), and with block-Jacobi it is at 0.02 after 20 000 passes, against 1 020 substeps per
+# dynamic window (bench/RESULTS.md, "steady end").
 # Outputs every 500 windows (a 128 × 64 × 64 field file is ~20 MB), checkpoints every 1000.
 """
 
 TEMPLATE = """\
 [run]
 name = "{name}"
-end_time = {t_end:g}    # s = {t_end:g} t0
+end_time = {t_end:g}    # s = {t_end:g} t0 at most (the steady rigid phase brings it forward)
 
 [[participant]]
 name = "fluid"
@@ -81,9 +88,12 @@ accelerated_fields = ["position", "velocity"]
 start = 0.0
 name = "rigid"
 settings = ["fluid.frozen_markers=true", "solid.frozen=true"]
+steady_metric = "fluid.permeability"   # ends the phase once k varies by at most
+steady_tolerance = 3e-4                # 0.03% (relative)
+steady_span = 0.5                      # s over 0.5 t0
 
 [[schedule]]
-start = {t_elastic:g}    # s = fluid step {s_elastic}
+start = {t_elastic:g}    # s = fluid step {s_elastic} at most (or the rigid phase's steady end)
 name = "elastic"
 settings = ["fluid.frozen_markers=false", "solid.frozen=false", "solid.breaking=false"]
 
