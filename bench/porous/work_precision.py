@@ -12,14 +12,15 @@ run end to end, one after another, and its cost and outputs printed as benchmark
 
 The outputs are deterministic (the same in every repeat); the times are what the repeats vary.
 Variants (VARIANTS below; the first word of each is its label):
-- default: the demo as shipped (64 × 32 × 32, implicit diffusion, window = Δt = 5 ms, dynamic solid,
-  the rigid phase until the permeability is steady);
-- explicit: explicit diffusion, four 1.25 ms fluid steps per 5 ms window;
+- default: the demo as shipped (64 × 32 × 32, explicit diffusion, four 1.25 ms fluid steps per 5 ms
+  window, dynamic solid, the rigid phase until the permeability is steady);
+- implicit: Crank–Nicolson diffusion, one 5 ms fluid step per window (the demo's default before
+  2026-12-21 late evening; "default" in the RESULTS blocks before then);
 - grid48: 48 × 24 × 24 (Δ = Δ_s = 4.17 mm), the whole run;
 - rigid64/96/128: the rigid phase only, its first 0.3 s (t0 = 1 s) at Δt = 2.5 ms on 64 × 32 × 32,
-  96 × 48 × 48, 128 × 64 × 64: the permeability's grid convergence at equal time (a transient k,
-  too short for the steady end);
-- e9_dynamic / e9_qs_elastic: the seed's material (E = 1e9, damping 13 000 1/s) on a shortened
+  96 × 48 × 48, 128 × 64 × 64, implicit diffusion: the permeability's grid convergence at equal
+  time (a transient k, too short for the steady end);
+- e9_dynamic / e9_qs_elastic: implicit diffusion, the seed's material (E = 1e9, damping 13 000 1/s) on a shortened
   schedule (rigid 0–0.3 s, elastic 0.3–0.35 s, fracture 0.35–0.4 s) with the dynamic solid, and
   with the quasi-static solid in the elastic phase and the dynamic one in the fracture phase.
 The 128 × 64 × 64 full run (~20–30 min) is not repeated here: `work_precision.py --only grid128`.
@@ -39,8 +40,9 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import porous_common as pc  # noqa: E402
 
-RIGID = ["run.end_time=0.3", "fluid.dt=0.0025", "coupling.window=0.0025"]
-SHORT_E9 = ["run.end_time=0.4", "schedule[1].start=0.3", "schedule[2].start=0.35", "output.fields_every=0",
+IMPLICIT = ["fluid.diffusion=implicit", "fluid.dt=0.005"]  # the rows recorded before the default changed
+RIGID = ["run.end_time=0.3", "fluid.diffusion=implicit", "fluid.dt=0.0025", "coupling.window=0.0025"]
+SHORT_E9 = IMPLICIT + ["run.end_time=0.4", "schedule[1].start=0.3", "schedule[2].start=0.35", "output.fields_every=0",
             "checkpoint.every=0", "solid.youngs_modulus=1e9", "solid.damping=13000"]
 QS_ELASTIC = ['schedule[1].settings=["fluid.frozen_markers=false", "solid.frozen=false", "solid.breaking=false", '
               '"solid.dynamics=quasi-static"]',
@@ -56,7 +58,7 @@ def grid(n, ghost_y):
 
 VARIANTS = {
     "default": [],
-    "explicit": ["fluid.diffusion=explicit", "fluid.dt=0.00125"],
+    "implicit": IMPLICIT,
     "grid48": grid(48, -0.0125),
     "rigid64": RIGID,
     "rigid96": RIGID + grid(96, -0.00625),
@@ -64,7 +66,7 @@ VARIANTS = {
     "e9_dynamic": SHORT_E9,
     "e9_qs_elastic": SHORT_E9 + QS_ELASTIC,
 }
-EXTRA = {"grid128": grid(128, -0.0046875) + ["output.fields_every=100"]}
+EXTRA = {"grid128": IMPLICIT + grid(128, -0.0046875) + ["output.fields_every=100"]}
 PHASES = {0: "rigid", 1: "elastic", 2: "fracture"}
 
 

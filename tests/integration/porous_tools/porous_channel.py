@@ -48,7 +48,7 @@ suffix = "_" + mode[2:].replace("-", "_") if mode else ""  # _quasi_static, _qs_
 rep = Report("porous_channel_reduced" + suffix, os.path.join(a.work, "metrics.json"))
 scene = r.scene("configs/porous_channel.toml")
 ds = 6.25e-3  # m, Δ_s = Δ
-sets = ["fluid.grid=[32,16,16]", f"solid.spacing={ds}", "fluid.dt=0.01", "coupling.window=0.01",
+sets = ["fluid.grid=[32,16,16]", f"solid.spacing={ds}", "fluid.diffusion=implicit", "fluid.dt=0.01", "coupling.window=0.01",
         "run.end_time=0.2", "schedule[1].start=0.05", "schedule[2].start=0.1",
         "schedule[2].settings=[\"solid.breaking=true\", \"solid.calibrate_exceedance=0.05\"]",
         "output.fields_every=10", "checkpoint.every=15", "checkpoint.on_stop=false", "solid.shape[1].min=[0.025,-0.01875,0.0]"]

@@ -26,7 +26,8 @@ rep = Report("porous_steady_phase", os.path.join(a.work, "metrics.json"))
 scene = r.scene("configs/porous_channel.toml")
 window, span, tol = 0.01, 0.05, 0.02
 rigid_max, elastic_len, fracture_len = 0.5, 0.05, 0.05
-sets = ["fluid.grid=[32,16,16]", "solid.spacing=6.25e-3", f"fluid.dt={window}", f"coupling.window={window}",
+sets = ["fluid.grid=[32,16,16]", "solid.spacing=6.25e-3", "fluid.diffusion=implicit", f"fluid.dt={window}",
+        f"coupling.window={window}",
         f"run.end_time={rigid_max + elastic_len + fracture_len}", f"schedule[1].start={rigid_max}",
         f"schedule[2].start={rigid_max + elastic_len}", "solid.shape[1].min=[0.025,-0.01875,0.0]",
         "output.fields_every=0", "checkpoint.every=5", "checkpoint.keep=100", "checkpoint.on_stop=false",

@@ -41,7 +41,7 @@ SCENES = {
     # the demo, shortened into its fracture phase on a coarser grid (its own chain test:
     # tests/integration/porous_tools/porous_channel.py)
     "configs/porous_channel.toml": (["run.end_time=0.03", "schedule[1].start=0.01", "schedule[2].start=0.02",
-                                     "fluid.grid=[32,16,16]", "solid.spacing=6.25e-3", "fluid.dt=0.01",
+                                     "fluid.grid=[32,16,16]", "solid.spacing=6.25e-3", "fluid.diffusion=implicit", "fluid.dt=0.01",
                                      "coupling.window=0.01", "output.fields_every=0", "checkpoint.every=0"], [], False),
     V + "oscillator_implicit.toml": (["run.end_time=0.2"], [], True),
     "configs/cavity.toml": (["fluid.steps=5"], [], False),
