@@ -41,11 +41,13 @@ bool SteadyWatch::add(double t, double v, double span, double tolerance, double 
   change_ = std::numeric_limits<double>::quiet_NaN();
   if (size_ < 2 || at(0).t > t - span + eps) return false;
   double lo = v, hi = v;  // the range over the span: a transient that rises and falls back is not steady
+  bool finite = true;      // (a NaN in the span, e.g. the run's first exchange, is never steady)
   for (std::size_t k = 0; k < size_; ++k) {
     lo = std::min(lo, at(k).v);
     hi = std::max(hi, at(k).v);
+    finite = finite && std::isfinite(at(k).v);
   }
-  change_ = (hi - lo) / std::fabs(v);
+  change_ = finite ? (hi - lo) / std::fabs(v) : std::numeric_limits<double>::quiet_NaN();
   return std::isfinite(change_) && change_ <= tolerance;
 }
 

@@ -14,8 +14,8 @@ class SteadyWatch {
   // guess the ring grows past with adaptive ones.
   void reset(std::size_t capacity);
   // Adds the value v at window end t (s); true when a value at or before t − span exists and
-  // the values since it (it included) span a range max − min ≤ tolerance · |v| (a non-finite
-  // value is never steady).
+  // the values since it (it included) span a range max − min ≤ tolerance · |v| (a span with a
+  // non-finite value is never steady).
   bool add(double t, double v, double span, double tolerance, double eps);
   double last_change() const { return change_; }  // (max − min)/|v| of the last add (NaN before a span)
   std::string save() const;       // one line of hexfloats

@@ -150,6 +150,12 @@ TEST(SteadyWatch, NonFiniteValueIsNeverSteady) {
   SteadyWatch w;
   w.reset(4);
   for (int n = 1; n <= 10; ++n) EXPECT_FALSE(w.add(n * 0.01, std::nan(""), 0.02, 1e-3, 1e-12));
+  // A NaN as the span's oldest value (the run's first exchange): not steady until it has left.
+  w.reset(4);
+  EXPECT_FALSE(w.add(0.01, std::nan(""), 0.02, 1e-3, 1e-12));
+  EXPECT_FALSE(w.add(0.02, 1.0, 0.02, 1e-3, 1e-12));
+  EXPECT_FALSE(w.add(0.03, 1.0, 0.02, 1e-3, 1e-12)) << "the reference (t = 0.01) is NaN";
+  EXPECT_TRUE(w.add(0.04, 1.0, 0.02, 1e-3, 1e-12));
 }
 
 }  // namespace
