@@ -30,8 +30,10 @@ def first_steady(t, v, tolerance, span, eps=1e-12):
         if t[ref] > t[n] - span + eps:
             continue
         window = v[ref:n + 1]
+        if not all(math.isfinite(x) for x in window):  # as the coupler: a span with a NaN is not steady
+            continue
         lo, hi = min(window), max(window)
-        if math.isfinite(v[n]) and (hi - lo) <= tolerance * abs(v[n]):
+        if (hi - lo) <= tolerance * abs(v[n]):
             return n
     return None
 
