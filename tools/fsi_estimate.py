@@ -178,9 +178,9 @@ def duration(s):
 
 
 def line(est):
-    bound = "at most " if est.get("steady_ends") else ""  # a steady phase end shortens the run
-    ends = (f"; phase {', '.join(est['steady_ends'])} ends earlier once steady ([[schedule]] steady_metric)"
-            if est.get("steady_ends") else "")
+    steady = est.get("steady_ends")  # a steady phase end shortens the run
+    bound = "at most " if steady else ""
+    ends = f"; phase {', '.join(steady)} ends earlier once steady ([[schedule]] steady_metric)" if steady else ""
     return (f"estimate: {bound}{est['windows']} windows, ~{duration(est['total_s'])}{ends} (fluid {duration(est['fluid_s'])}, "
             f"solid {duration(est['solid_s'])}; at {est['load_share']:.2g} runnable per core (load); "
             f"~{est['particles']:.3g} particles, ~{est['markers']:.3g} markers; "

@@ -3,8 +3,9 @@
 the demo scene reduced (32 × 16 × 16, window 0.01 s) with a rigid phase configured to 0.5 s that
 ends early once fluid.permeability varies by at most 2% over 0.05 s, then 5 elastic and 5
 fracture windows (their configured lengths) and the end of the run moved forward with them:
-- the phase ends at the first window edge where the criterion holds, recomputed here from
-  history.csv's permeability column (an independent reading of the recorded values);
+- the phase ends at the first window edge where the criterion holds, recomputed from history.csv's
+  permeability column by tools/steady_end.py (the criterion written again in Python, apart from
+  the coupler's);
 - the elastic and fracture phases keep their configured lengths and the run ends that much earlier;
 - a restart from a checkpoint before the early end (window 19) and one after it (window 24) end
   bit for bit like the uninterrupted run: the same switch window, every history row the same.
@@ -19,6 +20,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "tools"))
 from fsi_testlib import Report, Runner, args  # noqa: E402
 import porous_common as pc  # noqa: E402
+from steady_end import first_steady  # noqa: E402
 
 a = args()
 r = Runner(a.root, a.bin, a.work)
@@ -40,17 +42,10 @@ rep.check("exit_code", rc, 0, 0, "equal")
 rep.value("run_seconds", secs)
 h = pc.read_csv_columns(os.path.join(out, "history.csv"))
 phase, t1, k = h["phase"], h["t1"], h["fluid.permeability"]
-# The criterion from the recorded values: at window n's end, the values from the newest one at or
-# before t1[n] − span on (it included) vary by at most tol · k[n].
-expected = -1
-for n in range(len(k)):
-    ref = [m for m in range(n + 1) if t1[m] <= t1[n] - span + 1e-12]
-    if not ref:
-        continue
-    vals = k[ref[-1]:n + 1]
-    if (vals.max() - vals.min()) <= tol * abs(k[n]):
-        expected = n
-        break
+# The criterion from the recorded values: the first window n whose values from the newest one at
+# or before t1[n] − span on (it included) vary by at most tol · k[n].
+found = first_steady([float(x) for x in t1], [float(x) for x in k], tol, span)
+expected = -1 if found is None else found
 rep.value("steady_window_recomputed", expected)
 switch = int(next((i for i, p in enumerate(phase) if p == 1), -1))
 rep.check("steady_found_before_configured_end", int(0 <= expected and t1[expected] < rigid_max - 1e-12), 1, 0, "equal")
