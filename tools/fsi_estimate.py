@@ -19,7 +19,7 @@ points within m (122 at m = 3). A quasi-static solid: QS_APPLICATIONS operator a
 window in place of the substeps (DESIGN.md §3; not measured here).
 Grids below ~3e4 cells run cheaper per cell (the fluid's arrays in cache: 0.37× at 32 × 16 × 16),
 so the model over-estimates them up to ~3×. The per-unit costs were measured on this machine (bench/RESULTS.md, "Run-time estimate") while 4
-agents shared it; the estimate scales them with the load average now (see LOAD_SHARE_REF).
+agents shared it; the estimate scales them with the load average now (see LOAD_SHARE_REF, SHARE_EXPONENT).
 """
 import argparse
 import math
@@ -42,9 +42,13 @@ C_DT = 0.993                                         # the solid's dt / (dt_safe
 MARKER_FRACTION = 0.63                               # markers / (surface / Δ_s²), measured 0.61 and 0.65
 QS_APPLICATIONS = 100                                # operator applications per quasi-static window
 # The machine's load: a run's processes get about cores / (load + 1) of a core each, so wall costs
-# scale with share = max(1, (load + 1) / cores). The costs above were measured at share ≈ 4.5
-# (load 8-10 on 2 cores); an estimate is scaled by share_now / LOAD_SHARE_REF.
+# grow with share = max(1, (load + 1) / cores). The costs above were measured at share ≈ 4.5
+# (load 8-10 on 2 cores); an estimate is scaled by (share_now / LOAD_SHARE_REF)^SHARE_EXPONENT.
+# The exponent is measured, not 1: the idle machine (2026-12-23, share 1, the estimate test's demo
+# cut, 5 repeats) ran it 1.52-1.76x slower than cost / 4.5, i.e. share 4.5 cost only ~2.7x idle
+# (other jobs sleep, ours wait on each other); (1 / 4.5)^(2/3) = 0.367 = 1.65 / 4.5.
 LOAD_SHARE_REF = 4.5
+SHARE_EXPONENT = 2.0 / 3.0
 
 
 def load_share(load=None):
@@ -130,7 +134,8 @@ def estimate(scene, load=None):
     """{'windows', 'fluid_s', 'solid_s', 'other_s', 'total_s', 'phases': [{name, windows, s_per_window,
     fluid_s_per_window, solid_s_per_window, substeps}], 'particles', 'markers'} of a coupled scene."""
     fluid_p, solid_p = _participants(scene)
-    scale = load_share(load) / LOAD_SHARE_REF
+    share = load_share(load)
+    scale = (share / LOAD_SHARE_REF) ** SHARE_EXPONENT
     window = float(scene.get("coupling", {}).get("window", 0.0))
     if window <= 0.0:
         raise ValueError("coupling.window is not a fixed positive window")
@@ -152,7 +157,7 @@ def estimate(scene, load=None):
         dt = float(so.get("dt", 0.0)) or float(so.get("dt_safety", 0.8)) * C_DT * h * math.sqrt(rho / e)
         substeps = math.ceil(window / dt - 1e-9)
     res = {"steady_ends": [str(e.get("name", "")) for e in scene.get("schedule", []) if e.get("steady_metric")],
-           "load_share": scale * LOAD_SHARE_REF, "windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
+           "load_share": share, "windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
            "markers": markers, "bonds_per_particle": bonds}
     for name, t0, t1, frozen, breaking in phases(scene, solid_p["name"] if solid_p else None):
         n = math.ceil((t1 - t0) / window - 1e-9)
