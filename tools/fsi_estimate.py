@@ -49,6 +49,16 @@ QS_APPLICATIONS = 100                                # operator applications per
 # (other jobs sleep, ours wait on each other); (1 / 4.5)^(2/3) = 0.367 = 1.65 / 4.5.
 LOAD_SHARE_REF = 4.5
 SHARE_EXPONENT = 2.0 / 3.0
+# Ranks: a program's per-step work runs min(ranks, cores)^RANK_POWER times faster (the other programs
+# wait asleep meanwhile). Measured idle 2026-12-23 on the seed scene (phi = 0.65, 2 windows per
+# phase), 1 -> 2 ranks: the solid's substeps 1.89x (elastic) and 1.88x (fracture), the fluid's
+# rigid-phase step 1.52x. The per-particle diagnostics of a frozen solid do not speed up.
+RANK_POWER = {"fluid": 0.60, "solid": 0.91}
+
+
+def rank_speedup(ranks, program):
+    """How much faster a program's per-step work runs on `ranks` ranks than on one."""
+    return max(1, min(int(ranks), os.cpu_count() or 1)) ** RANK_POWER[program]
 
 
 def load_share(load=None):
@@ -145,7 +155,7 @@ def estimate(scene, load=None):
     fdt = float(fl.get("dt", window)) or window
     fsteps = max(1, math.ceil(window / fdt - 1e-9))
     particles, markers = solid_counts(so) if solid_p else (0.0, 0.0)
-    per_fluid = scale * fsteps * (cells * C_CELL.get(fl.get("diffusion", "explicit"), C_CELL["explicit"])
+    per_fluid = scale / rank_speedup(fluid_p.get("ranks", 1) if fluid_p else 1, "fluid") * fsteps * (cells * C_CELL.get(fl.get("diffusion", "explicit"), C_CELL["explicit"])
                           + markers * C_MARKER)
     bonds = lattice_neighbours(float(so.get("horizon_factor", 3.0)))
     h = float(so.get("spacing", 1.5625e-3))
@@ -156,13 +166,14 @@ def estimate(scene, load=None):
     else:
         dt = float(so.get("dt", 0.0)) or float(so.get("dt_safety", 0.8)) * C_DT * h * math.sqrt(rho / e)
         substeps = math.ceil(window / dt - 1e-9)
+    solid_speedup = rank_speedup(solid_p.get("ranks", 1), "solid") if solid_p else 1.0
     res = {"steady_ends": [str(e.get("name", "")) for e in scene.get("schedule", []) if e.get("steady_metric")],
            "load_share": share, "windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
            "markers": markers, "bonds_per_particle": bonds}
     for name, t0, t1, frozen, breaking in phases(scene, solid_p["name"] if solid_p else None):
         n = math.ceil((t1 - t0) / window - 1e-9)
         ss = 0 if frozen or not solid_p else substeps
-        per_solid = scale * (ss * particles * bonds * C_BOND[bool(breaking)] + particles * C_PARTICLE)
+        per_solid = scale * (ss * particles * bonds * C_BOND[bool(breaking)] / solid_speedup + particles * C_PARTICLE)
         other = scale * (C_WINDOW + markers * C_EXCHANGE)
         res["phases"].append({"name": name, "windows": n, "substeps": ss, "fluid_s_per_window": per_fluid,
                               "solid_s_per_window": per_solid, "s_per_window": per_fluid + per_solid + other})

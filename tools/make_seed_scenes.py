@@ -47,10 +47,13 @@ HEADER = """\
 # the demo's overdamped α = 1300 1/s scaled with the wave speed √(E/ρ_s) (10× at 100× E), so
 # each window's response is quasi-static and the serial-explicit coupling stays stable. At
 # E = 1e9 the stable step is 1.96e-6 s: 1020 substeps per window over ~50–100k particles (78k at
-# φ = 0.65). Measured on the first windows of each phase (φ = 0.65, 2026-12-21, 2 cores shared by
-# 4 agents): 1.1 s per rigid, 47 s per elastic, 54 s per fracture window, ~141 h in all with the
-# steady rigid end (143 h with the fixed 20 s), 97% of it
-# the solid (bench/RESULTS.md, "Porous channel: work-precision"); ./fsi run prints its estimate.
+# φ = 0.65), on two solid ranks (both cores; the fluid and coupler wait asleep). Measured on
+# the first windows of each phase (φ = 0.65, 2026-12-23, idle machine): 0.36 s per rigid,
+# 9.3 s per elastic, 11.6 s per fracture window, ~29.5 h in all with the steady rigid end, ~95% of
+# it the solid; on one solid rank 0.33, 17.6 and 21.8 s (~55 h), the same history to 1e-14
+# (bench/RESULTS.md, "solid on two ranks"). Two fluid ranks as well: the rigid window 0.23 s,
+# but the moving ones 10.9 and 14.1 s (the waiting fluid ranks cost the solid). ./fsi run prints
+# its estimate.
 # Not quasi-static, not even in the elastic phase alone (a [[schedule]] setting solid.dynamics =
 # "quasi-static" there, "dynamic" in the fracture phase, would do it): measured on this scene
 # (2026-12-21, tolerance 1e-6) the first elastic window's solve stops at relative residual 1
@@ -75,7 +78,7 @@ sends = ["traction:3"]
 [[participant]]
 name = "solid"
 program = "fsi-solid"
-ranks = 1
+ranks = 2
 role = "solid"
 sends = ["position:3", "velocity:3", "normal:3", "area:1"]
 

@@ -123,8 +123,21 @@ class NewtonCg final : public EquilibriumSolver {
   }
 
  private:
+  // A contact-list rebuild (contact_ghosts.cpp; in any force evaluation, the line search's too) can
+  // add contact ghosts, so n_local can exceed the slots sized before it: the exchange in apply()
+  // writes up to n_local. Grows only after such a rebuild, which allocates anyway (on 2 ranks the
+  // quasi-static demo overran p_ before).
+  void fit_ghost_slots() {
+    const auto nl = std::size_t(m_.n_local);
+    for (int c = 0; c < 3; ++c) {
+      if (p_[std::size_t(c)].size() < nl) p_[std::size_t(c)].resize(nl, 0.0);
+      if (m_.params.qs.chebyshev_degree > 0 && cd_[std::size_t(c)].size() < nl) cd_[std::size_t(c)].resize(nl, 0.0);
+    }
+  }
+
   // out = (K [+ contact] + shift) in; in has ghost slots (n_local), exchanged here.
   void apply(Field& in, Field& out) {
+    fit_ghost_slots();
     (m_.params.qs.tangent == QuasiStaticParams::Tangent::Current ? apply_bond_tangent : apply_bond_stiffness)(
         m_, {in[0].data(), in[1].data(), in[2].data()}, {out[0].data(), out[1].data(), out[2].data()});
     if (contact_)
