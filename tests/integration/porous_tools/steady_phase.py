@@ -1,14 +1,17 @@
 #!/usr/bin/python3
 """A phase that ends once its metric is steady ([[schedule]] steady_metric), in a real coupled run:
 the demo scene reduced (32 × 16 × 16, window 0.01 s) with a rigid phase configured to 0.5 s that
-ends early once fluid.permeability varies by at most 2% over 0.05 s, then 5 elastic and 5
-fracture windows (their configured lengths) and the end of the run moved forward with them:
-- the phase ends at the first window edge where the criterion holds, recomputed from history.csv's
-  permeability column by tools/steady_end.py (the criterion written again in Python, apart from
-  the coupler's);
-- the elastic and fracture phases keep their configured lengths and the run ends that much earlier;
-- a restart from a checkpoint before the early end (window 19) and one after it (window 24) end
-  bit for bit like the uninterrupted run: the same switch window, every history row the same.
+ends early once fluid.permeability varies by at most 2% over 0.05 s, then an elastic phase
+configured to 0.2 s that ends early too, a second watched phase (as the demo's), once the inflow's
+flow rate (fixed by the inlet: steady as soon as the span is covered) varies by at most 1e-6 over
+0.03 s, then 5 fracture windows (their configured length) and the end of the run moved forward:
+- each phase ends at the first window edge where its criterion holds, recomputed from
+  history.csv's column over that phase's rows by tools/steady_end.py (the criterion written
+  again in Python, apart from the coupler's);
+- the fracture phase keeps its configured length and the run ends that much earlier;
+- restarts from a checkpoint before the first early end (window 19), between the two (window 24)
+  and after both (window 29) end bit for bit like the uninterrupted run: the same switch windows,
+  every history row the same.
 usage: steady_phase.py --root SRC --bin BIN --work DIR"""
 import csv
 import os
@@ -27,14 +30,16 @@ r = Runner(a.root, a.bin, a.work)
 rep = Report("porous_steady_phase", os.path.join(a.work, "metrics.json"))
 scene = r.scene("configs/porous_channel.toml")
 window, span, tol = 0.01, 0.05, 0.02
-rigid_max, elastic_len, fracture_len = 0.5, 0.05, 0.05
+rigid_max, elastic_max, fracture_len = 0.5, 0.2, 0.05
+elastic_span, elastic_tol = 0.03, 1e-6
 sets = ["fluid.grid=[32,16,16]", "solid.spacing=6.25e-3", "fluid.diffusion=implicit", f"fluid.dt={window}",
         f"coupling.window={window}",
-        f"run.end_time={rigid_max + elastic_len + fracture_len}", f"schedule[1].start={rigid_max}",
-        f"schedule[2].start={rigid_max + elastic_len}", "solid.shape[1].min=[0.025,-0.01875,0.0]",
+        f"run.end_time={rigid_max + elastic_max + fracture_len}", f"schedule[1].start={rigid_max}",
+        f"schedule[2].start={rigid_max + elastic_max}", "solid.shape[1].min=[0.025,-0.01875,0.0]",
         "output.fields_every=0", "checkpoint.every=5", "checkpoint.keep=100", "checkpoint.on_stop=false",
         'schedule[0].steady_metric="fluid.permeability"', f"schedule[0].steady_tolerance={tol}",
-        f"schedule[0].steady_span={span}"]
+        f"schedule[0].steady_span={span}", 'schedule[1].steady_metric="fluid.channel_flow_rate"',
+        f"schedule[1].steady_tolerance={elastic_tol}", f"schedule[1].steady_span={elastic_span}"]
 rc, text, _, out, secs = r.run(scene, "run", sets)
 if rc != 0:
     print(text[-3000:])
@@ -54,10 +59,21 @@ m = re.search(r"phase 'rigid' is steady \(fluid\.permeability varied by (\S+) <=
 rep.check("steady_end_reported", int(bool(m)), 1, 0, "equal")
 t_switch = float(t1[expected]) if expected >= 0 else float("nan")
 elastic, fracture = phase == 1, phase == 2
-rep.check("elastic_keeps_its_length", float(t1[elastic][-1] - t_switch) if elastic.any() else -1, elastic_len, 1e-12,
-          "abs")
+# The second watched phase: its watch starts with the phase, so the criterion runs over its rows.
+q = h["fluid.channel_flow_rate"]
+rows = [i for i, p in enumerate(phase) if p == 1]
+found2 = first_steady([float(t1[i]) for i in rows], [float(q[i]) for i in rows], elastic_tol, elastic_span)
+expected2 = -1 if found2 is None else rows[found2]
+rep.value("elastic_steady_window_recomputed", expected2)
+switch2 = int(next((i for i, p in enumerate(phase) if p == 2), -1))
+rep.check("elastic_steady_before_configured_end",
+          int(0 <= expected2 and t1[expected2] - t_switch < elastic_max - 1e-12), 1, 0, "equal")
+rep.check("elastic_ends_at_recomputed_window", switch2, expected2 + 1, 0, "equal")
+rep.check("elastic_steady_end_reported", int("phase 'elastic' is steady (fluid.channel_flow_rate varied by" in text), 1,
+          0, "equal")
+t_switch2 = float(t1[expected2]) if expected2 >= 0 else float("nan")
 rep.check("fracture_keeps_its_length", int(fracture.sum()), round(fracture_len / window), 0, "equal")
-rep.check("run_end_moved_forward", float(t1[-1]), t_switch + elastic_len + fracture_len, 1e-12, "abs")
+rep.check("run_end_moved_forward", float(t1[-1]), t_switch2 + fracture_len, 1e-12, "abs")
 rep.check("phases_in_order", int(all(phase[:switch] == 0) and all(phase[switch:][elastic[switch:]] == 1)
                                  and list(phase) == sorted(phase)), 1, 0, "equal")
 
@@ -65,7 +81,7 @@ rep.check("phases_in_order", int(all(phase[:switch] == 0) and all(phase[switch:]
 # Restarts from one checkpoint before the early end and one after it: a copy of the run directory
 # with only that checkpoint (the launcher continues from the newest complete one).
 TIMING = ("compute_s_first", "compute_s_second", "wall_s")  # wall-clock columns differ run to run
-for last in (19, 24):
+for last in (19, 24, 29):
     src = os.path.join(a.work, f"from_{last}")
     shutil.copytree(out, src, ignore=shutil.ignore_patterns("control.sock"))
     for name in os.listdir(os.path.join(src, "checkpoints")):
