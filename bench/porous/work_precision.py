@@ -13,7 +13,8 @@ run end to end, one after another, and its cost and outputs printed as benchmark
 The outputs are deterministic (the same in every repeat); the times are what the repeats vary.
 Variants (VARIANTS below; the first word of each is its label):
 - default: the demo as shipped (64 × 32 × 32, explicit diffusion, four 1.25 ms fluid steps per 5 ms
-  window, dynamic solid, the rigid phase until the permeability is steady);
+  window, dynamic solid, on two ranks, the rigid phase until the permeability is steady, the
+  elastic phase until the block-region porosity is, since 2026-12-23);
 - implicit: Crank–Nicolson diffusion, one 5 ms fluid step per window (the demo's default before
   2026-12-21 late evening; "default" in the RESULTS blocks before then);
 - grid48: 48 × 24 × 24 (Δ = Δ_s = 4.17 mm), the whole run;
