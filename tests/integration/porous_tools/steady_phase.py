@@ -78,8 +78,9 @@ rep.check("phases_in_order", int(all(phase[:switch] == 0) and all(phase[switch:]
                                  and list(phase) == sorted(phase)), 1, 0, "equal")
 
 
-# Restarts from one checkpoint before the early end and one after it: a copy of the run directory
-# with only that checkpoint (the launcher continues from the newest complete one).
+# Restarts from one checkpoint before the first early end, one between the two and one after both:
+# a copy of the run directory with only that checkpoint (the launcher continues from the newest
+# complete one).
 TIMING = ("compute_s_first", "compute_s_second", "wall_s")  # wall-clock columns differ run to run
 for last in (19, 24, 29):
     src = os.path.join(a.work, f"from_{last}")
