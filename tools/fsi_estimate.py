@@ -155,8 +155,10 @@ def estimate(scene, load=None):
     fdt = float(fl.get("dt", window)) or window
     fsteps = max(1, math.ceil(window / fdt - 1e-9))
     particles, markers = solid_counts(so) if solid_p else (0.0, 0.0)
-    per_fluid = scale / rank_speedup(fluid_p.get("ranks", 1) if fluid_p else 1, "fluid") * fsteps * (cells * C_CELL.get(fl.get("diffusion", "explicit"), C_CELL["explicit"])
-                          + markers * C_MARKER)
+    fluid_speedup = rank_speedup(fluid_p.get("ranks", 1), "fluid") if fluid_p else 1.0
+    solid_speedup = rank_speedup(solid_p.get("ranks", 1), "solid") if solid_p else 1.0
+    per_fluid = scale / fluid_speedup * fsteps * (cells * C_CELL.get(fl.get("diffusion", "explicit"), C_CELL["explicit"])
+                                                  + markers * C_MARKER)
     bonds = lattice_neighbours(float(so.get("horizon_factor", 3.0)))
     h = float(so.get("spacing", 1.5625e-3))
     e, rho = float(so.get("youngs_modulus", 1e9)), float(so.get("density", 2500.0))
@@ -166,7 +168,6 @@ def estimate(scene, load=None):
     else:
         dt = float(so.get("dt", 0.0)) or float(so.get("dt_safety", 0.8)) * C_DT * h * math.sqrt(rho / e)
         substeps = math.ceil(window / dt - 1e-9)
-    solid_speedup = rank_speedup(solid_p.get("ranks", 1), "solid") if solid_p else 1.0
     res = {"steady_ends": [str(e.get("name", "")) for e in scene.get("schedule", []) if e.get("steady_metric")],
            "load_share": share, "windows": 0, "fluid_s": 0.0, "solid_s": 0.0, "other_s": 0.0, "phases": [], "particles": particles,
            "markers": markers, "bonds_per_particle": bonds}
