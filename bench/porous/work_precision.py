@@ -24,7 +24,13 @@ Variants (VARIANTS below; the first word of each is its label):
 - e9_dynamic / e9_qs_elastic: implicit diffusion, the seed's material (E = 1e9, damping 13 000 1/s) on a shortened
   schedule (rigid 0–0.3 s, elastic 0.3–0.35 s, fracture 0.35–0.4 s) with the dynamic solid, and
   with the quasi-static solid in the elastic phase and the dynamic one in the fracture phase.
-The 128 × 64 × 64 full run (~20–30 min) is not repeated here: `work_precision.py --only grid128`.
+The 128 × 64 × 64 full run (~50 min since the elastic phase ends when settled) is not repeated
+here: `work_precision.py --only grid128`. Nor are the seed scene's variants (SEED_VARIANTS,
+configs/seed/seed_phi065_exc001.toml on a shortened schedule: rigid 0–0.5 s, elastic 0.5–0.55 s,
+fracture 0.55–0.6 s, 25 windows each of the moving phases; its full schedule is ~29.5 h here):
+seed128 (the seed as shipped: 128 × 64 × 64, implicit diffusion, dynamic solid), seed128_explicit
+(explicit diffusion, adaptive steps within the 2 ms window) and seed64 (64 × 32 × 32, D/Δ = 3.2):
+`work_precision.py --only seed128 seed128_explicit seed64` (~25 min).
 
 usage: work_precision.py ROOT BIN WORK [--only LABEL ...] [--keep]"""
 import argparse
@@ -68,13 +74,22 @@ VARIANTS = {
     "e9_qs_elastic": SHORT_E9 + QS_ELASTIC,
 }
 EXTRA = {"grid128": IMPLICIT + grid(128, -0.0046875) + ["output.fields_every=100"]}
+SEED_CONFIG = os.path.join("configs", "seed", "seed_phi065_exc001.toml")
+SHORT_SEED = ["run.end_time=0.6", "schedule[1].start=0.5", "schedule[2].start=0.55", "output.fields_every=0",
+              "checkpoint.every=0"]
+SEED_VARIANTS = {
+    "seed128": SHORT_SEED,
+    "seed128_explicit": SHORT_SEED + ["fluid.diffusion=explicit", "fluid.dt=0"],
+    "seed64": SHORT_SEED + ["fluid.grid=[64,32,32]", "solid.spacing=0.003125", "solid.shape[1].min=[0.025,-0.009375,0.0]"],
+}
 PHASES = {0: "rigid", 1: "elastic", 2: "fracture"}
 
 
 def run_variant(label, sets, root, bin_dir, work):
     out = os.path.join(work, label)
+    config = SEED_CONFIG if label in SEED_VARIANTS else os.path.join("configs", "porous_channel.toml")
     cmd = [sys.executable, os.path.join(root, "tools", "fsi_run.py"), "--bin", bin_dir,
-           os.path.join(root, "configs", "porous_channel.toml"), "--out", out, "--force"]
+           os.path.join(root, config), "--out", out, "--force"]
     for s in sets:
         cmd += ["--set", s]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -125,10 +140,10 @@ def main():
     ap.add_argument("root")
     ap.add_argument("bin")
     ap.add_argument("work")
-    ap.add_argument("--only", nargs="+", default=None, help=f"labels: {', '.join(list(VARIANTS) + list(EXTRA))}")
+    ap.add_argument("--only", nargs="+", default=None, help=f"labels: {', '.join(list(VARIANTS) + list(EXTRA) + list(SEED_VARIANTS))}")
     ap.add_argument("--keep", action="store_true", help="keep the run directories (for plot_work_precision.py)")
     a = ap.parse_args()
-    table = dict(VARIANTS, **EXTRA)
+    table = dict(VARIANTS, **EXTRA, **SEED_VARIANTS)
     labels = a.only or list(VARIANTS)
     for label in labels:
         if label not in table:

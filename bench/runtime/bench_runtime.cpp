@@ -4,8 +4,9 @@
 //   mpirun -np 1 bench_runtime coupler : -np R bench_runtime participant
 // The coupler prints `runtime_window_us_<n>[_2ranks]: <median> us`, and
 // `runtime_idle_cpu_percent[_2ranks]: <v> %` (the participant's ranks while they wait for a
-// command, worst rank) and `runtime_coupler_wait_cpu_percent: <v> %` (the coupler while it waits
-// for a participant that computes).
+// command, worst rank), `runtime_wake_us[_2ranks]: <median> us` (the round trip of a window
+// after the participant waited 0.3 s) and `runtime_coupler_wait_cpu_percent: <v> %` (the coupler
+// while it waits for a participant that computes).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -22,6 +23,8 @@
 namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kIdleSeconds = 3.0;
+constexpr double kWakeIdleSeconds = 0.3;  // s: > 10 × the longest sleep between tests
+constexpr std::size_t kWakeSamples = 11;
 
 double cpu_seconds() {
   rusage u{};
@@ -87,6 +90,19 @@ int run_coupler() {
   const fsi::DoneReport idle = advance(0.0);
   std::printf("runtime_idle_cpu_percent%s: %.2f %%\n", suffix.c_str(),
               idle.metrics.at("idle_cpu_percent"));
+  // Wake-up: the round trip of a one-point window after the participant waited kWakeIdleSeconds
+  // (long enough for its ranks to sleep their longest between tests), median of kWakeSamples.
+  // With the ranks asleep this is what a window whose partner computed first pays on top.
+  incoming.resize(1);
+  std::vector<double> wake_us(kWakeSamples);
+  for (auto& t : wake_us) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(kWakeIdleSeconds));
+    const auto t0 = Clock::now();
+    advance(0.0);
+    t = 1e6 * since(t0);
+  }
+  std::nth_element(wake_us.begin(), wake_us.begin() + kWakeSamples / 2, wake_us.end());
+  std::printf("runtime_wake_us%s: %.1f us\n", suffix.c_str(), wake_us[kWakeSamples / 2]);
   // Coupler waiting for a participant that computes for kIdleSeconds.
   const double cpu0 = cpu_seconds();
   const auto t0 = Clock::now();

@@ -27,6 +27,11 @@ void wait_sleeping(std::span<MPI_Request> requests, std::chrono::microseconds sp
     const auto waited = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start);
     if (waited < spin) continue;
     std::this_thread::sleep_for(std::clamp(waited / 10, std::chrono::microseconds(20), max_sleep));
+    // Two tests after each sleep: the first may only progress the transfer (a non-blocking
+    // collective matches the arrived data on one call and completes on the next), and a
+    // second sleep would double the latency of a rank that slept its longest.
+    MPI_Testall(static_cast<int>(requests.size()), requests.data(), &done, MPI_STATUSES_IGNORE);
+    if (done) return;
   }
 }
 

@@ -21,10 +21,13 @@ struct GroupMessage {
 void broadcast(GroupMessage& m, MPI_Comm comm, int rank) {
   long long n = m.failed ? -static_cast<long long>(m.bytes.size()) - 1
                          : static_cast<long long>(m.bytes.size());
-  // Ranks > 0 may wait here for a long time (the other participant computes): sleep up to
-  // 10 ms between tests, so an idle rank costs ~0.2 % CPU.
+  // Ranks > 0 may wait here for a long time (the other participant computes): they sleep up to
+  // 2 ms between tests. Rank 0 waits for them in the window's first collective, so each window
+  // pays their wake-up; an idle rank costs ~1 % CPU. With 10 ms a two-rank participant's
+  // window took ~15 ms more than a one-rank one's (bench_runtime's runtime_wake_us_2ranks;
+  // bench/RESULTS.md, "wake-up latency").
   using std::chrono::microseconds;
-  data_plane::bcast_sleeping(&n, 1, MPI_LONG_LONG, 0, comm, microseconds(50), microseconds(10000));
+  data_plane::bcast_sleeping(&n, 1, MPI_LONG_LONG, 0, comm, microseconds(50), microseconds(2000));
   if (rank != 0) {
     m.failed = n < 0;
     m.bytes.resize(static_cast<std::size_t>(n < 0 ? -n - 1 : n));
