@@ -20,11 +20,13 @@ inline constexpr int kTagToCouplerValues = 7202;
 int mpi_count(std::size_t n);
 
 // Waits for all requests with MPI_Testall: first spinning for `spin`, then sleeping between
-// tests for a tenth of the time waited so far, capped at `max_sleep`. A rank waiting for a busy
-// peer thus uses almost no CPU (never a spinning MPI_Wait) and adds at most ~10 % (or
-// max_sleep) to the time it waited. Both sides of a transfer wait this way: on an oversubscribed
-// machine a spinning peer steals the core the other side needs to progress a rendezvous
-// (measured: 1e3-point window 4.0 ms with 2 ms spin vs 0.43 ms with 50 us, bench_runtime).
+// tests for a tenth of the time waited so far, capped at `max_sleep`, and testing twice after
+// each sleep (a non-blocking collective may need one test to progress and one to complete).
+// A rank waiting for a busy peer thus uses almost no CPU (never a spinning MPI_Wait) and adds at
+// most ~10 % (or max_sleep) to the time it waited. Both sides of a transfer wait this way: on an
+// oversubscribed machine a spinning peer steals the core the other side needs to progress a
+// rendezvous (measured: 1e3-point window 4.0 ms with 2 ms spin vs 0.43 ms with 50 us,
+// bench_runtime).
 void wait_sleeping(std::span<MPI_Request> requests,
                    std::chrono::microseconds spin = std::chrono::microseconds(50),
                    std::chrono::microseconds max_sleep = std::chrono::microseconds(1000));
