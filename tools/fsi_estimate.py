@@ -140,6 +140,17 @@ def phases(scene, solid_name):
     return [p for p in out if p[2] > p[1]]
 
 
+def fluid_steps(fl, window):
+    """Fluid steps per window: window / fluid.dt, or with fluid.dt = 0 (adaptive) and explicit
+    diffusion the viscous limit's, fluid.cfl × 1.65/12 Δ²/ν (fluid/src/timestep.cpp; the
+    convective limit binds only above ~1 m/s at these grids); adaptive implicit: one step."""
+    fdt = float(fl.get("dt", window))
+    if fdt <= 0.0 and fl.get("diffusion", "explicit") == "explicit" and float(fl.get("nu", 0.0)) > 0.0:
+        spacing = float(fl.get("length", [1.0])[0]) / int(fl.get("grid", [1])[0])
+        fdt = float(fl.get("cfl", 0.9)) * 1.65 / 12.0 * spacing * spacing / float(fl["nu"])
+    return max(1, math.ceil(window / fdt - 1e-9)) if fdt > 0.0 else 1
+
+
 def estimate(scene, load=None):
     """{'windows', 'fluid_s', 'solid_s', 'other_s', 'total_s', 'phases': [{name, windows, s_per_window,
     fluid_s_per_window, solid_s_per_window, substeps}], 'particles', 'markers'} of a coupled scene."""
@@ -152,8 +163,7 @@ def estimate(scene, load=None):
     fl = scene.get(fluid_p["name"], {}) if fluid_p else {}
     so = scene.get(solid_p["name"], {}) if solid_p else {}
     cells = math.prod(int(g) for g in fl.get("grid", [0, 0, 0])) if fluid_p else 0
-    fdt = float(fl.get("dt", window)) or window
-    fsteps = max(1, math.ceil(window / fdt - 1e-9))
+    fsteps = fluid_steps(fl, window)
     particles, markers = solid_counts(so) if solid_p else (0.0, 0.0)
     fluid_speedup = rank_speedup(fluid_p.get("ranks", 1), "fluid") if fluid_p else 1.0
     solid_speedup = rank_speedup(solid_p.get("ranks", 1), "solid") if solid_p else 1.0

@@ -29,30 +29,38 @@ HEADER = """\
 # resolution (../shared/DESIGN.md §5), structured like configs/porous_channel.toml (the demo):
 #   - channel L × h × h = 0.2 × 0.1 × 0.1 m, grid 128 × 64 × 64 (Δ = 1.5625 mm), Re_b = 10
 #     (U_b = 0.1 m/s, ν = 1e-3 m²/s), Poiseuille inflow, zero-gradient outflow, walls y = 0, h,
-#     z periodic; implicit (Crank–Nicolson) diffusion;
+#     z periodic; explicit diffusion, adaptive steps (fluid.cfl 0.9 × the viscous limit 3.36e-4 s:
+#     7 steps of 0.29 ms per 2 ms window); Crank–Nicolson at one 2 ms step per window (the default
+#     until 2026-12-23) is 4.9× that limit and slow in time: on a shortened schedule (rigid 0.5 s,
+#     25 elastic and 25 fracture windows, bench/RESULTS.md "the seed scene's moving phases") it
+#     gives k +4.5% at 0.5 t0 (explicit is there within 0.02% of Crank–Nicolson's 20 t0 value),
+#     36% fewer broken bonds and σ_f 4–10% lower, for 6% (elastic) and 2% (fracture) less time
+#     per window;
 #   - block 0.375 L × h × h at 0.125 L of solid spheres D = 0.01 m (D/Δ = 6.4) to φ = {phi:.2f},
 #     clamped ghost layer δ = 3Δ_s = 4.6875 mm below the floor; E = 1e9 Pa, ρ_s = 2500 kg/m³,
 #     Δ_s = Δ_f, PMB (ν_s = 1/4);
-#   - window = one fluid step of 2e-3 s (convective CFL ≈ 0.5 at pore velocities ≈ 0.4 m/s;
-#     t0 = h/U_b = 1 s). The seed's schedule in fluid steps, as times: rigid steps 0–10 000
+#   - window = 2e-3 s, the seed's fluid step (convective CFL ≈ 0.5 at pore velocities ≈ 0.4 m/s;
+#     t0 = h/U_b = 1 s). The seed's schedule in its fluid steps, as times: rigid steps 0–10 000
 #     (0–20 s), elastic without breaking to step 15 000 (20–30 s), fracture 5 000 steps
 #     (30–40 s); 20 000 windows. The rigid phase ends earlier once the permeability is steady
 #     (it varies by at most 0.03% over 0.5 t0); the elastic and fracture phases keep their 5 000
-#     windows each and the run ends that much earlier. Measured at φ = 0.65 (2026-12-21, 128 ×
-#     64 × 64 to 20 s, tools/steady_end.py): it ends at 6.7 s (3 346 windows), k +0.28% from its
-#     value at 20 s, 6 650 rigid windows (~37 min) saved. At the start of the fracture phase s0 is
+#     windows each and the run ends that much earlier. Measured at φ = 0.65 with Crank–Nicolson
+#     (2026-12-21, 128 × 64 × 64 to 20 s, tools/steady_end.py): it ends at 6.7 s (3 346 windows),
+#     k +0.28% from its value at 20 s. With explicit diffusion k is within 0.07% of that 20 s
+#     value from 0.5 s on (falling 0.06% from 0.5 to 1 s); its steady end is not measured (the
+#     k trajectory puts it after ~1 s). At the start of the fracture phase s0 is
 #     calibrated so that {pct:g}% of the intact bonds exceed it (G0 = 6Eδ s0²/5,
 #     solid/calibration.json).
 # Solid: dynamic (velocity Verlet sub-cycling) with mass-proportional damping α = 13 000 1/s,
 # the demo's overdamped α = 1300 1/s scaled with the wave speed √(E/ρ_s) (10× at 100× E), so
 # each window's response is quasi-static and the serial-explicit coupling stays stable. At
 # E = 1e9 the stable step is 1.96e-6 s: 1020 substeps per window over ~50–100k particles (78k at
-# φ = 0.65), on two solid ranks (both cores; the fluid and coupler wait asleep). Measured on
-# the first windows of each phase (φ = 0.65, 2026-12-23, idle machine): 0.36 s per rigid,
-# 9.3 s per elastic, 11.6 s per fracture window, ~29.5 h in all with the steady rigid end, ~95% of
-# it the solid; on one solid rank 0.33, 17.6 and 21.8 s (~55 h), the same history to 1e-14
-# (bench/RESULTS.md, "solid on two ranks"). Two fluid ranks as well: the rigid window 0.23 s,
-# but the moving ones 10.9 and 14.1 s (the waiting fluid ranks cost the solid). ./fsi run prints
+# φ = 0.65), on two solid ranks (both cores; the fluid and coupler wait asleep). Measured
+# (φ = 0.65, 2026-12-23, idle machine, medians per phase of the shortened schedule above):
+# 1.0 s per rigid, 10.3 s per elastic, 12.0 s per fracture window, ~31 h in all (with the
+# rigid phase ending by ~2 t0), ~95% of it the solid; with Crank–Nicolson 0.37, 9.7 and 11.7 s
+# (~30 h with its steady rigid end at 6.7 t0). On one solid rank the solid's windows take 1.9×
+# as long (bench/RESULTS.md, "solid on two ranks"; the same history to 1e-14). ./fsi run prints
 # its estimate.
 # Not quasi-static, not even in the elastic phase alone (a [[schedule]] setting solid.dynamics =
 # "quasi-static" there, "dynamic" in the fracture phase, would do it): measured on this scene
@@ -84,7 +92,7 @@ sends = ["position:3", "velocity:3", "normal:3", "area:1"]
 
 [coupling]
 scheme = "serial-explicit"
-window = {window:g}    # s, one fluid step
+window = {window:g}    # s, the seed's fluid step
 accelerated_fields = ["position", "velocity"]
 
 [[schedule]]
@@ -110,8 +118,8 @@ grid = [{nx}, {ny}, {nz}]
 length = [{lx:g}, {h:g}, {h:g}]   # m: L = 2h, h = 0.1
 nu = 1e-3                  # m²/s
 rho = 1000.0
-dt = {window:g}
-diffusion = "implicit"     # Crank–Nicolson: 2e-3 s is 4.9× the explicit viscous limit
+dt = 0                     # adaptive: fluid.cfl × the viscous limit, 7 steps per window
+diffusion = "explicit"     # (see the header: Crank–Nicolson at 2 ms is cheaper and less accurate)
 init = "poiseuille"
 bulk_velocity = 0.1        # m/s = U_b
 fftw = "estimate"

@@ -102,7 +102,7 @@ SEED = "configs/seed/"
 SEED_RUN = SEED + "seed_phi065_exc001.toml"
 SEED_COARSE_SOLID = ["solid.spacing=6.25e-3", "solid.shape[0].diameter=0.0125", "solid.shape[1].min=[0.025,-0.01875,0.0]"]
 SCENES[SEED_RUN] = (["run.end_time=0.03", "schedule[1].start=0.01", "schedule[2].start=0.02", "fluid.grid=[32,16,16]",
-                     "fluid.channel.grain_diameter=0.0125", "fluid.dt=0.01", "coupling.window=0.01",
+                     "fluid.channel.grain_diameter=0.0125", "coupling.window=0.01",
                      "output.fields_every=0", "checkpoint.every=0"] + SEED_COARSE_SOLID, [], False)
 VALIDATE_ONLY = sorted(os.path.relpath(p, a.root) for p in glob.glob(os.path.join(a.root, SEED, "*.toml"))
                        if os.path.relpath(p, a.root) != SEED_RUN)
