@@ -27,10 +27,11 @@ Variants (VARIANTS below; the first word of each is its label):
 The 128 × 64 × 64 full run (~50 min since the elastic phase ends when settled) is not repeated
 here: `work_precision.py --only grid128`. Nor are the seed scene's variants (SEED_VARIANTS,
 configs/seed/seed_phi065_exc001.toml on a shortened schedule: rigid 0–0.5 s, elastic 0.5–0.55 s,
-fracture 0.55–0.6 s, 25 windows each of the moving phases; its full schedule is ~29.5 h here):
-seed128 (the seed as shipped: 128 × 64 × 64, implicit diffusion, dynamic solid), seed128_explicit
-(explicit diffusion, adaptive steps within the 2 ms window) and seed64 (64 × 32 × 32, D/Δ = 3.2):
-`work_precision.py --only seed128 seed128_explicit seed64` (~25 min).
+fracture 0.55–0.6 s, 25 windows each of the moving phases; its full schedule is ~31 h here):
+seed128 (the seed as shipped: 128 × 64 × 64, explicit diffusion with adaptive steps, 7 per 2 ms
+window, dynamic solid), seed128_implicit (Crank–Nicolson, one 2 ms step per window: the seed's
+default until 2026-12-23) and seed64 (64 × 32 × 32, D/Δ = 3.2, Crank–Nicolson):
+`work_precision.py --only seed128 seed128_implicit seed64` (~25 min).
 
 usage: work_precision.py ROOT BIN WORK [--only LABEL ...] [--keep]"""
 import argparse
@@ -77,10 +78,12 @@ EXTRA = {"grid128": IMPLICIT + grid(128, -0.0046875) + ["output.fields_every=100
 SEED_CONFIG = os.path.join("configs", "seed", "seed_phi065_exc001.toml")
 SHORT_SEED = ["run.end_time=0.6", "schedule[1].start=0.5", "schedule[2].start=0.55", "output.fields_every=0",
               "checkpoint.every=0"]
+SEED_CN = ["fluid.diffusion=implicit", "fluid.dt=0.002"]
 SEED_VARIANTS = {
     "seed128": SHORT_SEED,
-    "seed128_explicit": SHORT_SEED + ["fluid.diffusion=explicit", "fluid.dt=0"],
-    "seed64": SHORT_SEED + ["fluid.grid=[64,32,32]", "solid.spacing=0.003125", "solid.shape[1].min=[0.025,-0.009375,0.0]"],
+    "seed128_implicit": SHORT_SEED + SEED_CN,
+    "seed64": SHORT_SEED + SEED_CN + ["fluid.grid=[64,32,32]", "solid.spacing=0.003125",
+                                      "solid.shape[1].min=[0.025,-0.009375,0.0]"],
 }
 PHASES = {0: "rigid", 1: "elastic", 2: "fracture"}
 
