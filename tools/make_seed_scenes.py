@@ -46,9 +46,9 @@ HEADER = """\
 #     (it varies by at most 0.03% over 0.5 t0); the elastic and fracture phases keep their 5 000
 #     windows each and the run ends that much earlier. Measured at φ = 0.65 with Crank–Nicolson
 #     (2026-12-21, 128 × 64 × 64 to 20 s, tools/steady_end.py): it ends at 6.7 s (3 346 windows),
-#     k +0.28% from its value at 20 s. With explicit diffusion k is within 0.07% of that 20 s
-#     value from 0.5 s on (falling 0.06% from 0.5 to 1 s); its steady end is not measured (the
-#     k trajectory puts it after ~1 s). At the start of the fracture phase s0 is
+#     k +0.28% from its value at 20 s. With explicit diffusion (2026-12-23) it ends at 1.31 s
+#     (657 windows, 11 min), k −0.09% from that Crank–Nicolson 20 s value. At the start of the
+#     fracture phase s0 is
 #     calibrated so that {pct:g}% of the intact bonds exceed it (G0 = 6Eδ s0²/5,
 #     solid/calibration.json).
 # Solid: dynamic (velocity Verlet sub-cycling) with mass-proportional damping α = 13 000 1/s,
@@ -57,8 +57,8 @@ HEADER = """\
 # E = 1e9 the stable step is 1.96e-6 s: 1020 substeps per window over ~50–100k particles (78k at
 # φ = 0.65), on two solid ranks (both cores; the fluid and coupler wait asleep). Measured
 # (φ = 0.65, 2026-12-23, idle machine, medians per phase of the shortened schedule above):
-# 1.0 s per rigid, 10.3 s per elastic, 12.0 s per fracture window, ~31 h in all (with the
-# rigid phase ending by ~2 t0), ~95% of it the solid; with Crank–Nicolson 0.37, 9.7 and 11.7 s
+# 1.0 s per rigid, 10.3 s per elastic, 12.0 s per fracture window, ~31 h in all (the rigid
+# phase ends at 1.3 t0), ~95% of it the solid; with Crank–Nicolson 0.37, 9.7 and 11.7 s
 # (~30 h with its steady rigid end at 6.7 t0). On one solid rank the solid's windows take 1.9×
 # as long (bench/RESULTS.md, "solid on two ranks"; the same history to 1e-14). ./fsi run prints
 # its estimate.
