@@ -141,10 +141,10 @@ def phases(scene, solid_name):
 
 
 def fluid_steps(fl, window):
-    """Fluid steps per window: window / fluid.dt, or with fluid.dt = 0 (adaptive) and explicit
-    diffusion the viscous limit's, fluid.cfl × 1.65/12 Δ²/ν (fluid/src/timestep.cpp; the
-    convective limit binds only above ~1 m/s at these grids); adaptive implicit: one step."""
-    fdt = float(fl.get("dt", window))
+    """Fluid steps per window: window / fluid.dt, or with fluid.dt = 0 (adaptive, the default)
+    and explicit diffusion the viscous limit's, fluid.cfl × 1.65/12 Δ²/ν (fluid/src/timestep.cpp;
+    the convective limit binds only above ~1 m/s at these grids); adaptive implicit: one step."""
+    fdt = float(fl.get("dt", 0.0))  # fluid.dt defaults to 0: adaptive (fluid_schema.cpp)
     if fdt <= 0.0 and fl.get("diffusion", "explicit") == "explicit" and float(fl.get("nu", 0.0)) > 0.0:
         spacing = float(fl.get("length", [1.0])[0]) / int(fl.get("grid", [1])[0])
         fdt = float(fl.get("cfl", 0.9)) * 1.65 / 12.0 * spacing * spacing / float(fl["nu"])
